@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.18)
+project(ilpo VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ILPO_BUILD_TESTS "Build the Catch2 tests" ON)
+option(ILPO_WERROR "Treat warnings as errors" OFF)
+option(ILPO_SANITIZE "Build with ASan and UBSan" OFF)
+option(ILPO_ALLOW_REFERENCE_BLAS "Configure even when OpenBLAS is missing" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(Dependencies)
+include(Warnings)
+include(Sanitizers)
+
+# ilpo_envs: environments and experts. No LibTorch anywhere in it (fast to build, easy to reuse).
+file(GLOB_RECURSE ILPO_ENVS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/envs/*.cpp)
+add_library(ilpo_envs STATIC ${ILPO_ENVS_SOURCES})
+target_include_directories(ilpo_envs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ilpo_envs PUBLIC Threads::Threads PRIVATE opencv_core opencv_imgproc)
+ilpo_set_warnings(ilpo_envs)
+
+# ilpo_data: demonstration datasets in the Minari layout (HDF5 + JSON). No LibTorch.
+file(GLOB_RECURSE ILPO_DATA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ilpo/data/*.cpp)
+list(FILTER ILPO_DATA_SOURCES EXCLUDE REGEX ".*_tensors\\.cpp$")
+add_library(ilpo_data STATIC ${ILPO_DATA_SOURCES})
+target_link_libraries(ilpo_data PUBLIC ilpo_envs PRIVATE ilpo_hdf5 nlohmann_json::nlohmann_json spdlog::spdlog)
+ilpo_set_warnings(ilpo_data)
+
+# ilpo_core: everything that needs LibTorch (networks, methods, evaluation, checkpoints).
+file(GLOB_RECURSE ILPO_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ilpo/*.cpp)
+list(FILTER ILPO_CORE_SOURCES EXCLUDE REGEX ".*/ilpo/data/.*")
+file(GLOB ILPO_DATA_TENSOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ilpo/data/*_tensors.cpp)
+add_library(ilpo_core STATIC ${ILPO_CORE_SOURCES} ${ILPO_DATA_TENSOR_SOURCES})
+target_link_libraries(ilpo_core PUBLIC ilpo_data ilpo_envs ${TORCH_LIBRARIES} spdlog::spdlog)
+target_precompile_headers(ilpo_core PRIVATE <torch/torch.h>)
+target_compile_definitions(ilpo_core PRIVATE ILPO_PROJECT_VERSION="${PROJECT_VERSION}")
+ilpo_set_warnings(ilpo_core)
+
+# The experiment runner and the `ilpo` command line.
+file(GLOB_RECURSE ILPO_EXPERIMENTS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/experiments/*.cpp)
+list(FILTER ILPO_EXPERIMENTS_SOURCES EXCLUDE REGEX ".*/experiments/main\\.cpp$")
+add_library(ilpo_experiments STATIC ${ILPO_EXPERIMENTS_SOURCES})
+target_link_libraries(ilpo_experiments PUBLIC ilpo_core yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json
+                      spdlog::spdlog opencv_core opencv_imgcodecs opencv_videoio)
+target_precompile_headers(ilpo_experiments REUSE_FROM ilpo_core)
+ilpo_skip_pch_for_torch_free_sources(${ILPO_EXPERIMENTS_SOURCES})
+ilpo_set_warnings(ilpo_experiments)
+
+add_executable(ilpo experiments/main.cpp)
+target_link_libraries(ilpo PRIVATE ilpo_experiments)
+ilpo_set_warnings(ilpo)
+
+if(ILPO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,14 @@
+#include "envs/classic/acrobot.h"
+#include "envs/classic/cartpole.h"
+#include "envs/classic/mountain_car.h"
+#include "envs/registry.h"
+
+namespace ilpo::envs {
+
+void register_builtin_envs(EnvRegistry& registry) {
+  register_cartpole(registry);
+  register_acrobot(registry);
+  register_mountain_car(registry);
+}
+
+}  // namespace ilpo::envs

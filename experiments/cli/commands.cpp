@@ -1,0 +1,24 @@
+#include "experiments/cli/commands.h"
+
+#include "experiments/cli/collect_command.h"
+
+namespace ilpo::cli {
+
+namespace {
+int g_exit_status = 0;
+}
+
+void set_exit_status(int status) {
+  g_exit_status = status;
+}
+int exit_status() {
+  return g_exit_status;
+}
+
+void add_all_commands(CLI::App& app) {
+  add_envs_command(app);
+  add_collect_command(app);
+  add_bench_command(app);
+}
+
+}  // namespace ilpo::cli

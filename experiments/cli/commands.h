@@ -1,0 +1,18 @@
+#pragma once
+/// Registration of the `ilpo` subcommands. Each add_* lives in its own file and runs its work in
+/// a CLI11 callback; a command that finds a problem that is not an input error (a replay
+/// mismatch, a failed run) reports it through set_exit_status.
+
+#include <CLI/CLI.hpp>
+
+namespace ilpo::cli {
+
+void add_all_commands(CLI::App& app);
+
+void add_envs_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
+
+void set_exit_status(int status);
+int exit_status();
+
+}  // namespace ilpo::cli

@@ -1,0 +1,68 @@
+#pragma once
+/// Demonstration datasets in the Minari layout, read into memory (no LibTorch here).
+///
+/// DATASET_DIR/data/main_data.hdf5 holds one group `episode_{i}` per episode with
+/// `observations` (T+1 rows), `actions`, `rewards`, `terminations`, `truncations` (T rows);
+/// DATASET_DIR/data/metadata.json holds the counts, spaces, env spec and provenance.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "envs/env_params.h"
+#include "envs/env_spec.h"
+
+namespace ilpo::data {
+
+/// Where a dataset came from; written to metadata.json and read back.
+struct DatasetProvenance {
+  std::string dataset_id;      ///< e.g. "ilpo/CartPole-v1/scripted-noise0.25-seed0"
+  std::string env_name;
+  envs::EnvParams env_params;
+  std::string expert;          ///< e.g. "scripted"
+  double noise = 0.0;          ///< probability that a uniformly random action replaced the expert's
+  uint64_t seed = 0;
+  std::optional<double> expert_clean_return;  ///< mean return of the noise-free expert, if measured
+  /// Set by DatasetWriter::finish (whatever the caller put there) and read back by load.
+  std::string ilpo_version;
+  std::string created;  ///< UTC, ISO 8601, e.g. "2024-05-01T12:00:00Z"
+};
+
+struct DatasetMetadata {
+  DatasetProvenance provenance;
+  envs::EnvSpec env_spec;  ///< observation space, action count, limits
+  int64_t total_episodes = 0;
+  int64_t total_steps = 0;
+};
+
+/// One episode. For float observations `observations` holds (T+1) x obs_size values and `pixels`
+/// is empty; for image observations it is the other way round.
+struct Episode {
+  std::vector<float> observations;
+  std::vector<uint8_t> pixels;
+  std::vector<int64_t> actions;      ///< T
+  std::vector<double> rewards;       ///< T
+  std::vector<uint8_t> terminations; ///< T, 0 or 1
+  std::vector<uint8_t> truncations;  ///< T, 0 or 1
+  int64_t length() const { return static_cast<int64_t>(actions.size()); }
+  double total_reward() const;
+};
+
+class DemoDataset {
+ public:
+  /// Reads and validates a whole dataset. Throws ilpo::InputError naming the file and what is
+  /// wrong (missing file or group, truncated HDF5, shapes or dtypes that disagree with the
+  /// metadata, NaN or inf observations, zero-length episodes, mismatched row counts).
+  static DemoDataset load(const std::string& dataset_dir);
+
+  const DatasetMetadata& metadata() const { return metadata_; }
+  const std::vector<Episode>& episodes() const { return episodes_; }
+  int64_t observation_size() const { return metadata_.env_spec.observation_space.size(); }
+
+ private:
+  DatasetMetadata metadata_;
+  std::vector<Episode> episodes_;
+};
+
+}  // namespace ilpo::data
