@@ -32,6 +32,8 @@ list(FILTER ILPO_DATA_SOURCES EXCLUDE REGEX ".*_tensors\\.cpp$")
 add_library(ilpo_data STATIC ${ILPO_DATA_SOURCES})
 target_link_libraries(ilpo_data PUBLIC ilpo_envs PRIVATE ilpo_hdf5 nlohmann_json::nlohmann_json spdlog::spdlog)
 ilpo_set_warnings(ilpo_data)
+set_source_files_properties(ilpo/data/metadata_json.cpp PROPERTIES
+  COMPILE_DEFINITIONS ILPO_VERSION_STRING="${PROJECT_VERSION}")
 
 # ilpo_core: everything that needs LibTorch (networks, methods, evaluation, checkpoints).
 file(GLOB_RECURSE ILPO_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ilpo/*.cpp)
@@ -40,7 +42,9 @@ file(GLOB ILPO_DATA_TENSOR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(ilpo_core STATIC ${ILPO_CORE_SOURCES} ${ILPO_DATA_TENSOR_SOURCES})
 target_link_libraries(ilpo_core PUBLIC ilpo_data ilpo_envs ${TORCH_LIBRARIES} spdlog::spdlog)
 target_precompile_headers(ilpo_core PRIVATE <torch/torch.h>)
-target_compile_definitions(ilpo_core PRIVATE ILPO_PROJECT_VERSION="${PROJECT_VERSION}")
+# Only version.cpp sees the version, so the precompiled header stays valid for other targets.
+set_source_files_properties(ilpo/version.cpp PROPERTIES
+  COMPILE_DEFINITIONS ILPO_PROJECT_VERSION="${PROJECT_VERSION}" SKIP_PRECOMPILE_HEADERS ON)
 ilpo_set_warnings(ilpo_core)
 
 # The experiment runner and the `ilpo` command line.

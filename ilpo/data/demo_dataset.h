@@ -17,11 +17,11 @@ namespace ilpo::data {
 
 /// Where a dataset came from; written to metadata.json and read back.
 struct DatasetProvenance {
-  std::string dataset_id;      ///< e.g. "ilpo/CartPole-v1/scripted-noise0.25-seed0"
+  std::string dataset_id;  ///< e.g. "ilpo/CartPole-v1/scripted-noise0.25-seed0"
   std::string env_name;
   envs::EnvParams env_params;
-  std::string expert;          ///< e.g. "scripted"
-  double noise = 0.0;          ///< probability that a uniformly random action replaced the expert's
+  std::string expert;  ///< e.g. "scripted"
+  double noise = 0.0;  ///< probability that a uniformly random action replaced the expert's
   uint64_t seed = 0;
   std::optional<double> expert_clean_return;  ///< mean return of the noise-free expert, if measured
   /// Set by DatasetWriter::finish (whatever the caller put there) and read back by load.
@@ -41,10 +41,10 @@ struct DatasetMetadata {
 struct Episode {
   std::vector<float> observations;
   std::vector<uint8_t> pixels;
-  std::vector<int64_t> actions;      ///< T
-  std::vector<double> rewards;       ///< T
-  std::vector<uint8_t> terminations; ///< T, 0 or 1
-  std::vector<uint8_t> truncations;  ///< T, 0 or 1
+  std::vector<int64_t> actions;       ///< T
+  std::vector<double> rewards;        ///< T
+  std::vector<uint8_t> terminations;  ///< T, 0 or 1
+  std::vector<uint8_t> truncations;   ///< T, 0 or 1
   int64_t length() const { return static_cast<int64_t>(actions.size()); }
   double total_reward() const;
 };
@@ -53,7 +53,16 @@ class DemoDataset {
  public:
   /// Reads and validates a whole dataset. Throws ilpo::InputError naming the file and what is
   /// wrong (missing file or group, truncated HDF5, shapes or dtypes that disagree with the
-  /// metadata, NaN or inf observations, zero-length episodes, mismatched row counts).
+  /// metadata, NaN or inf observations, zero-length episodes, mismatched row counts,
+  /// total_episodes / total_steps that disagree with the file, actions outside the action space,
+  /// flags other than 0/1); the message is one line, "FILE: what".
+  ///
+  /// Storage types accepted (as h5py writes them from numpy): observations of any float type
+  /// for float32 spaces (converted; values beyond float32 count as inf) and exactly uint8 for
+  /// image spaces; actions of any integer type; rewards of any float or integer type;
+  /// terminations/truncations as h5py's bool enum or any integer type holding 0 and 1. Extra
+  /// datasets (infos) and attributes (seed, options) are ignored; `id` and `total_steps`
+  /// attributes, where present, must agree with the data.
   static DemoDataset load(const std::string& dataset_dir);
 
   const DatasetMetadata& metadata() const { return metadata_; }

@@ -24,8 +24,9 @@ struct TransitionSplit {
 };
 
 struct SplitOptions {
-  double validation_fraction = 0.1;  ///< of the episodes (at least one episode when there are two or more)
-  uint64_t seed = 0;                 ///< which episodes go to validation
+  /// Of the episodes (at least one episode when there are two or more and the fraction is > 0).
+  double validation_fraction = 0.1;
+  uint64_t seed = 0;  ///< which episodes go to validation
 };
 
 /// All transitions of the dataset, in episode order.

@@ -1,0 +1,134 @@
+#include "experiments/cli/collect_command.h"
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "envs/env_params.h"
+#include "envs/input_error.h"
+#include "ilpo/data/collect.h"
+
+namespace ilpo::cli {
+
+namespace {
+
+struct CollectArgs {
+  std::string env;
+  std::vector<std::string> env_params;
+  std::string expert = "scripted";
+  int64_t steps = 0;
+  double noise = 0.25;
+  uint64_t seed = 0;
+  int clean_episodes = 20;
+  std::string out;
+  bool overwrite = false;
+};
+
+std::string clock_text(double seconds) {
+  const auto s = static_cast<long>(seconds + 0.5);
+  char text[32];
+  if (s >= 3600)
+    std::snprintf(text, sizeof text, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  else
+    std::snprintf(text, sizeof text, "%ld:%02ld", s / 60, s % 60);
+  return text;
+}
+
+/// One stderr line redrawn in place, at most ten times a second.
+class ProgressLine {
+ public:
+  explicit ProgressLine(int64_t target) : target_(target), live_(::isatty(STDERR_FILENO) != 0) {}
+
+  void update(int64_t steps, int64_t episodes, bool final = false) {
+    const auto now = Clock::now();
+    if (!final && (!live_ || now - last_ < std::chrono::milliseconds(100))) return;
+    last_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double fraction =
+        std::min(1.0, static_cast<double>(steps) / static_cast<double>(target_));
+    constexpr int kWidth = 24;
+    const int filled = static_cast<int>(fraction * kWidth);
+    const std::string bar = std::string(filled, '#') + std::string(kWidth - filled, '.');
+    const std::string eta = final       ? "done in " + clock_text(elapsed)
+                            : steps > 0 ? "ETA " + clock_text(elapsed * (1.0 - fraction) / fraction)
+                                        : "ETA ?";
+    // Live: return to the line start, redraw, clear what is left of the previous draw.
+    std::fprintf(stderr, "%s[%s] %3d%% | %lld episodes | %lld/%lld steps | %s%s%s",
+                 live_ ? "\r" : "", bar.c_str(), static_cast<int>(100 * fraction),
+                 static_cast<long long>(episodes), static_cast<long long>(steps),
+                 static_cast<long long>(target_), eta.c_str(), live_ ? "\033[K" : "",
+                 final ? "\n" : "");
+    std::fflush(stderr);
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  int64_t target_;
+  bool live_;
+  Clock::time_point start_ = Clock::now();
+  Clock::time_point last_{};
+};
+
+void run_collect(const CollectArgs& args) {
+  envs::EnvParams params;
+  for (const std::string& text : args.env_params)
+    for (const auto& [key, value] : envs::parse_env_params(text)) params[key] = value;
+  if (args.steps < 1) throw InputError("collect: --steps must be at least 1");
+
+  data::CollectOptions options;
+  options.steps = args.steps;
+  options.noise = args.noise;
+  options.seed = args.seed;
+  options.clean_eval_episodes = args.clean_episodes;
+
+  ProgressLine progress(args.steps);
+  const data::CollectSummary s = data::collect_demonstrations(
+      args.env, params, args.expert, options, args.out, args.overwrite,
+      [&](int64_t steps, int64_t episodes) { progress.update(steps, episodes); });
+  progress.update(s.steps, s.episodes, /*final=*/true);
+
+  std::printf("wrote %s (%s): %lld episodes, %lld steps\n", s.dataset_dir.c_str(),
+              s.dataset_id.c_str(), static_cast<long long>(s.episodes),
+              static_cast<long long>(s.steps));
+  std::printf("return %.2f \u00b1 %.2f per episode (noise %g, %.1f%% random actions)",
+              s.mean_return, s.std_return, args.noise,
+              100.0 * static_cast<double>(s.random_actions) / static_cast<double>(s.steps));
+  if (s.clean_episodes > 0)
+    std::printf("; expert's clean return %.2f (%d episodes)\n", s.clean_return, s.clean_episodes);
+  else
+    std::printf("; expert's clean return not measured\n");
+}
+
+}  // namespace
+
+void add_collect_command(CLI::App& app) {
+  auto args = std::make_shared<CollectArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "collect", "Record an expert's demonstrations (with random-action noise) into a dataset");
+  cmd->add_option("--env", args->env, "Environment name (see `ilpo envs list`)")->required();
+  cmd->add_option("--env-param", args->env_params, "Environment parameters, k=v,... (repeatable)")
+      ->allow_extra_args(false);
+  cmd->add_option("--expert", args->expert, "Expert name")->capture_default_str();
+  cmd->add_option("--steps", args->steps,
+                  "Record whole episodes until at least this many steps (the last is not cut)")
+      ->required();
+  cmd->add_option("--noise", args->noise,
+                  "Probability that a uniformly random action replaces the expert's")
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Episode k is reset with seed+k; seeds the noise too")
+      ->capture_default_str();
+  cmd->add_option("--clean-episodes", args->clean_episodes,
+                  "Noise-free episodes measuring the expert's return (0: skip)")
+      ->capture_default_str();
+  cmd->add_option("--out", args->out, "Dataset directory to create")->required();
+  cmd->add_flag("--overwrite", args->overwrite, "Replace an existing dataset directory");
+  cmd->callback([args] { run_collect(*args); });
+}
+
+}  // namespace ilpo::cli

@@ -1,0 +1,119 @@
+// The one file of ilpo/data that uses LibTorch (compiled into ilpo_core).
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "envs/input_error.h"
+#include "envs/random.h"
+#include "ilpo/data/transitions.h"
+
+namespace ilpo::data {
+
+namespace {
+
+/// Copies rows [first, first + count) of an episode's observation buffer to `out`.
+template <class T>
+void copy_rows(const std::vector<T>& source, int64_t width, int64_t first, int64_t count, T* out) {
+  std::memcpy(out, source.data() + first * width, static_cast<size_t>(count * width) * sizeof(T));
+}
+
+}  // namespace
+
+Transitions to_transitions(const DemoDataset& dataset,
+                           const std::vector<int64_t>& episode_indices) {
+  const auto& episodes = dataset.episodes();
+  const envs::ObservationSpace& space = dataset.metadata().env_spec.observation_space;
+  const int64_t width = space.size();
+  int64_t total = 0;
+  for (int64_t i : episode_indices) {
+    if (i < 0 || i >= static_cast<int64_t>(episodes.size()))
+      throw std::out_of_range("to_transitions: episode index " + std::to_string(i) + " of " +
+                              std::to_string(episodes.size()));
+    total += episodes[static_cast<size_t>(i)].length();
+  }
+
+  Transitions out;
+  out.actions = torch::empty({total}, torch::kInt64);
+  out.rewards = torch::empty({total}, torch::kFloat32);
+  auto* actions = out.actions.data_ptr<int64_t>();
+  auto* rewards = out.rewards.data_ptr<float>();
+  int64_t row = 0;
+  for (int64_t i : episode_indices) {
+    const Episode& ep = episodes[static_cast<size_t>(i)];
+    for (int64_t t = 0; t < ep.length(); ++t, ++row) {
+      actions[row] = ep.actions[static_cast<size_t>(t)];
+      rewards[row] = static_cast<float>(ep.rewards[static_cast<size_t>(t)]);
+    }
+  }
+
+  std::vector<int64_t> shape{total};
+  shape.insert(shape.end(), space.shape.begin(), space.shape.end());
+  if (space.dtype == envs::ObsDtype::Float32) {
+    out.states = torch::empty(shape, torch::kFloat32);
+    out.next_states = torch::empty(shape, torch::kFloat32);
+    float* s = out.states.data_ptr<float>();
+    float* n = out.next_states.data_ptr<float>();
+    for (int64_t i : episode_indices) {
+      const Episode& ep = episodes[static_cast<size_t>(i)];
+      copy_rows(ep.observations, width, 0, ep.length(), s);
+      copy_rows(ep.observations, width, 1, ep.length(), n);
+      s += ep.length() * width;
+      n += ep.length() * width;
+    }
+    return out;
+  }
+
+  // Images: gather the HWC frames as uint8, then one converting copy into N x C x H x W floats.
+  torch::Tensor s8 = torch::empty(shape, torch::kUInt8);
+  torch::Tensor n8 = torch::empty(shape, torch::kUInt8);
+  uint8_t* s = s8.data_ptr<uint8_t>();
+  uint8_t* n = n8.data_ptr<uint8_t>();
+  for (int64_t i : episode_indices) {
+    const Episode& ep = episodes[static_cast<size_t>(i)];
+    copy_rows(ep.pixels, width, 0, ep.length(), s);
+    copy_rows(ep.pixels, width, 1, ep.length(), n);
+    s += ep.length() * width;
+    n += ep.length() * width;
+  }
+  const std::vector<int64_t> chw{total, space.shape[2], space.shape[0], space.shape[1]};
+  out.states = torch::empty(chw, torch::kFloat32).copy_(s8.permute({0, 3, 1, 2})).div_(255.0);
+  out.next_states = torch::empty(chw, torch::kFloat32).copy_(n8.permute({0, 3, 1, 2})).div_(255.0);
+  return out;
+}
+
+Transitions to_transitions(const DemoDataset& dataset) {
+  std::vector<int64_t> all(dataset.episodes().size());
+  std::iota(all.begin(), all.end(), 0);
+  return to_transitions(dataset, all);
+}
+
+TransitionSplit split_by_episode(const DemoDataset& dataset, const SplitOptions& options) {
+  if (!(options.validation_fraction >= 0.0 && options.validation_fraction < 1.0))
+    throw InputError("validation_fraction must lie in [0, 1), got " +
+                     std::to_string(options.validation_fraction));
+  const auto n = static_cast<int64_t>(dataset.episodes().size());
+  int64_t n_val = 0;
+  if (options.validation_fraction > 0.0 && n >= 2)
+    n_val = std::clamp<int64_t>(std::llround(options.validation_fraction * static_cast<double>(n)),
+                                1, n - 1);
+
+  // Fisher-Yates with the project's own RNG, so the split is the same on every platform and
+  // does not touch torch's global generator.
+  std::vector<int64_t> order(static_cast<size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  envs::Rng rng(options.seed);
+  for (int64_t i = n - 1; i > 0; --i)
+    std::swap(order[static_cast<size_t>(i)],
+              order[static_cast<size_t>(rng.uniform_int(static_cast<int>(i + 1)))]);
+
+  std::vector<int64_t> validation(order.begin(), order.begin() + n_val);
+  std::vector<int64_t> train(order.begin() + n_val, order.end());
+  std::sort(validation.begin(), validation.end());
+  std::sort(train.begin(), train.end());
+  return {to_transitions(dataset, train), to_transitions(dataset, validation)};
+}
+
+}  // namespace ilpo::data
