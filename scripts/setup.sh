@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs everything ilpo needs on a fresh Debian 12 machine and builds it in Release.
 # Idempotent: packages already present are skipped by apt, the build is incremental.
-# Usage: scripts/setup.sh [--no-build]
+# Usage: scripts/setup.sh [--no-build | --check]
+#   --check     only report whether every package is installed (exit 1 if not)
+#   --no-build  install packages but do not build
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -12,12 +14,18 @@ packages=(
   libopencv-dev libyaml-cpp-dev libspdlog-dev libfmt-dev libhdf5-dev libcli11-dev
   nlohmann-json3-dev catch2
   python3 python3-numpy python3-h5py python3-matplotlib  # interop tests and plots
+  python3-torch                 # the PyTorch reference of scripts/bench_compare.sh
 )
 
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+if [ "${1:-}" = "--check" ]; then
+  [ ${#missing[@]} -eq 0 ] && exit 0
+  echo "setup: missing packages: ${missing[*]}" >&2
+  exit 1
+fi
 if [ ${#missing[@]} -gt 0 ]; then
   sudo_cmd=""
   [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
@@ -36,5 +44,5 @@ fi
 
 if [ "${1:-}" != "--no-build" ]; then
   cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
-  cmake --build build
+  cmake --build build -j "$(nproc)"
 fi

@@ -1,5 +1,6 @@
 #include <functional>
 
+#include "envs/experts/coinrun_planner.h"
 #include "envs/experts/expert.h"
 #include "envs/experts/scripted_experts.h"
 #include "envs/input_error.h"
@@ -24,6 +25,7 @@ const std::vector<ExpertEntry>& expert_table() {
       {"CartPole-v1", "scripted", factory<CartPoleExpert>()},
       {"Acrobot-v1", "scripted", factory<AcrobotExpert>()},
       {"MountainCar-v0", "scripted", factory<MountainCarExpert>()},
+      {"CoinRun", "planner", factory<CoinRunPlanner>()},
   };
   return table;
 }

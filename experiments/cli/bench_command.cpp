@@ -63,6 +63,7 @@ double python_reference_rate(const std::string& name) {
   if (name.rfind("CartPole", 0) == 0) return 136000;
   if (name == "Acrobot-v1") return 23000;
   if (name == "MountainCar-v0") return 63000;
+  if (name == "CoinRun") return 25000;  // procgen's own C++ CoinRun at 64x64 (shared/coinrun.md)
   return 0;
 }
 

@@ -17,7 +17,9 @@ int exit_status() {
 
 void add_all_commands(CLI::App& app) {
   add_envs_command(app);
+  add_render_command(app);
   add_collect_command(app);
+  add_run_command(app);
   add_bench_command(app);
 }
 

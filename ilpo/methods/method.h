@@ -50,6 +50,10 @@ class Method {
 
   /// Numbers worth a column in the learning curve (losses, label accuracy), as of now.
   virtual std::vector<Metric> metrics() const { return {}; }
+
+  /// Saves whatever the method learned under `dir` (which exists), loadable by `ilpo eval`.
+  /// Methods without parameters save nothing.
+  virtual void save_checkpoint(const std::string& dir) const {}
 };
 
 }  // namespace ilpo::methods

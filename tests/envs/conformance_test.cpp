@@ -9,22 +9,40 @@
 using namespace ilpo::envs;
 
 namespace {
+/// An observation as floats: the vector itself, or for images 48 bits of an FNV-1a hash of the
+/// pixels as two exact floats (keeps image traces small).
+void append_observation(const Observation& obs, std::vector<float>& trace) {
+  trace.insert(trace.end(), obs.values.begin(), obs.values.end());
+  if (obs.pixels.empty()) return;
+  uint64_t h = 1469598103934665603ULL;
+  for (uint8_t p : obs.pixels) h = (h ^ p) * 1099511628211ULL;
+  trace.push_back(static_cast<float>(h & 0xFFFFFF));
+  trace.push_back(static_cast<float>((h >> 24) & 0xFFFFFF));
+}
+
 std::vector<float> rollout(Env& env, uint64_t seed, int steps, uint64_t action_seed) {
   Rng actions(action_seed);
-  std::vector<float> trace = env.reset(seed).values;
+  std::vector<float> trace;
+  append_observation(env.reset(seed), trace);
   StepResult r;
   for (int t = 0; t < steps; ++t) {
     env.step(actions.uniform_int(env.spec().num_actions), r);
-    trace.insert(trace.end(), r.observation.values.begin(), r.observation.values.end());
+    append_observation(r.observation, trace);
     trace.push_back(static_cast<float>(r.reward));
     if (r.terminated || r.truncated) break;
   }
   return trace;
 }
 
-bool inside(const ObservationSpace& space, const std::vector<float>& obs) {
-  for (size_t i = 0; i < obs.size(); ++i)
-    if (!(obs[i] >= space.low[i] - 1e-6f && obs[i] <= space.high[i] + 1e-6f) || std::isnan(obs[i]))
+/// Vectors: every value within the declared bounds. Images: exactly H*W*C bytes (every byte is
+/// within [0, 255] by its type).
+bool inside(const ObservationSpace& space, const Observation& obs) {
+  if (space.dtype == ObsDtype::UInt8)
+    return obs.values.empty() && static_cast<int64_t>(obs.pixels.size()) == space.size();
+  const std::vector<float>& v = obs.values;
+  if (static_cast<int64_t>(v.size()) != space.size() || !obs.pixels.empty()) return false;
+  for (size_t i = 0; i < v.size(); ++i)
+    if (!(v[i] >= space.low[i] - 1e-6f && v[i] <= space.high[i] + 1e-6f) || std::isnan(v[i]))
       return false;
   return true;
 }
@@ -40,11 +58,17 @@ TEST_CASE("every registered environment conforms", "[envs][conformance]") {
     CHECK(spec.name == name);
     CHECK(spec.num_actions >= 2);
     CHECK(spec.max_episode_steps > 0);
-    REQUIRE(spec.observation_space.dtype == ObsDtype::Float32);
     const Observation obs = env->reset(0);
-    CHECK(static_cast<int64_t>(obs.values.size()) == spec.observation_space.size());
-    CHECK(obs.pixels.empty());
-    CHECK(inside(spec.observation_space, obs.values));
+    if (spec.observation_space.dtype == ObsDtype::Float32) {
+      CHECK(static_cast<int64_t>(obs.values.size()) == spec.observation_space.size());
+      CHECK(obs.pixels.empty());
+    } else {
+      REQUIRE(spec.observation_space.dtype == ObsDtype::UInt8);
+      REQUIRE(spec.observation_space.shape.size() == 3);  // H, W, C
+      CHECK(static_cast<int64_t>(obs.pixels.size()) == spec.observation_space.size());
+      CHECK(obs.values.empty());
+    }
+    CHECK(inside(spec.observation_space, obs));
   }
   SECTION("same seed, same trajectory; different seeds differ") {
     auto other = make_env(name);
@@ -60,6 +84,7 @@ TEST_CASE("every registered environment conforms", "[envs][conformance]") {
       env->step(t % spec.num_actions, a);
       copy->step(t % spec.num_actions, b);
       CHECK(a.observation.values == b.observation.values);
+      CHECK(a.observation.pixels == b.observation.pixels);
       CHECK(a.reward == b.reward);
     }
   }
@@ -73,7 +98,7 @@ TEST_CASE("every registered environment conforms", "[envs][conformance]") {
       do {
         env->step(actions.uniform_int(spec.num_actions), r);
         ++steps;
-        all_inside = all_inside && inside(spec.observation_space, r.observation.values);
+        all_inside = all_inside && inside(spec.observation_space, r.observation);
       } while (!r.terminated && !r.truncated && steps <= spec.max_episode_steps);
       CHECK(steps <= spec.max_episode_steps);
       CHECK(r.truncated == (steps == spec.max_episode_steps && !r.terminated));

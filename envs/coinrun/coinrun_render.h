@@ -1,0 +1,63 @@
+#pragma once
+/// CoinRun rendering: flat colours and simple shapes drawn with OpenCV into a uint8 RGB buffer.
+///
+/// The camera follows the agent and shows 13 tiles across (procgen's `visibility`), so one tile
+/// is resolution / 13 pixels. The static part of a level (ground, lava, crates, saws, the coin)
+/// is drawn once per level into a cached image at the target resolution; a frame copies the
+/// camera's window out of it and draws the moving parts (enemies, the agent) and, when asked,
+/// procgen's velocity block: two squares 0.2 H on a side in the top-left corner, grey levels
+/// 0.5 vx / maxspeed + 0.5 and 0.5 vy / max_jump + 0.5. No art is copied from procgen.
+
+#include <cstdint>
+#include <vector>
+
+#include "envs/coinrun/coinrun_level.h"
+#include "envs/coinrun/coinrun_sim.h"
+
+namespace ilpo::envs::coinrun {
+
+struct Rgb {
+  uint8_t r = 0, g = 0, b = 0;
+};
+inline bool operator==(Rgb a, Rgb b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
+inline bool operator!=(Rgb a, Rgb b) { return !(a == b); }
+
+/// The colours one level is drawn with (from its LevelTheme).
+struct Palette {
+  Rgb background, wall, wall_top, lava, lava_top, crate, crate_edge, saw, saw_hub, coin,
+      coin_edge, agent, agent_eye;
+  Rgb enemies[kNumEnemyThemes];
+};
+
+Palette palette_for(const LevelTheme& theme);
+
+class Renderer {
+ public:
+  /// Tiles visible across the frame (procgen's CoinRun visibility).
+  static constexpr float kVisibleTiles = 13.0f;
+
+  /// Draws the static part of `level` at `resolution` x `resolution`.
+  Renderer(const Level& level, int resolution);
+
+  int resolution() const { return resolution_; }
+  uint32_t level_seed() const { return level_seed_; }
+  DistributionMode mode() const { return mode_; }
+
+  /// Draws the frame of `state` into `rgb` (resolution * resolution * 3 bytes, row-major RGB).
+  void render(const Level& level, const State& state, bool paint_velocity, uint8_t* rgb) const;
+
+ private:
+  int px_x(float world_x) const;  ///< cache column of world x
+  int px_y(float world_y) const;  ///< cache row of world y (y grows downwards in pixels)
+
+  int resolution_;
+  uint32_t level_seed_;
+  DistributionMode mode_;
+  float unit_;  ///< pixels per tile
+  Palette palette_;
+  int cache_top_ = 0;  ///< world y of the cache's top edge
+  int cache_w_ = 0, cache_h_ = 0;
+  std::vector<uint8_t> cache_;  ///< cache_h_ x cache_w_ x 3, the static level with a wall margin
+};
+
+}  // namespace ilpo::envs::coinrun

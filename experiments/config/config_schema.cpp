@@ -1,0 +1,147 @@
+#include "experiments/config/config_schema.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace ilpo::config {
+
+const char* to_string(KeyType type) {
+  switch (type) {
+    case KeyType::Int: return "int";
+    case KeyType::Double: return "float";
+    case KeyType::Bool: return "bool";
+    case KeyType::String: return "string";
+    case KeyType::Choice: return "choice";
+    case KeyType::Seeds: return "seeds";
+    case KeyType::StringMap: return "map";
+  }
+  return "?";
+}
+
+const std::vector<ConfigKey>& config_schema() {
+  using T = KeyType;
+  static const std::vector<ConfigKey> schema = {
+      {"name", T::String, "\"\"", "run name; empty: the config file's name"},
+      {"method", T::Choice, "ilpo", "the method to run", {}, {}, {"ilpo", "random", "expert"}},
+      {"seeds", T::Seeds, "[0]", "seeds to run: a list, or a count N meaning 0..N-1"},
+      {"device", T::Choice, "cpu", "where networks run; auto picks cuda when available", {}, {}, {"cpu", "cuda", "auto"}},
+      {"threads", T::Int, "1", "LibTorch intra-op threads per process (1 is fastest for small nets)", 1, 256},
+
+      {"env.name", T::String, "CartPole-v1", "registered environment (ilpo envs list)"},
+      {"env.params", T::StringMap, "{}", "environment parameters, e.g. {max_episode_steps: 200}"},
+
+      {"demos.path", T::String, "\"\"", "an existing Minari-layout dataset; empty: generate one"},
+      {"demos.generate.expert", T::String, "scripted", "expert that generates the demonstrations"},
+      {"demos.generate.steps", T::Int, "50000", "demonstration transitions to record (whole episodes)", 1, 1e9},
+      {"demos.generate.noise", T::Double, "0.25", "probability of a uniformly random action in the demonstrations", 0, 1},
+      {"demos.generate.seed", T::Int, "0", "seed of the demonstration episodes and noise", 0, 1e15},
+      {"demos.cache_dir", T::String, "demos", "where generated datasets are cached, keyed by their settings"},
+      {"demos.validation_fraction", T::Double, "0.1", "fraction of demonstration episodes held out for validation", 0, 0.9},
+
+      {"schedule.interactions", T::Int, "1000", "environment interactions of the online phase (paper: 1000)", 0, 1e9},
+      {"schedule.eval_every", T::Int, "50", "evaluate every this many interactions (paper: 50)", 1, 1e9},
+      {"schedule.eval_episodes", T::Int, "10", "greedy episodes per evaluation, run as one batch (paper: 10)", 1, 100000},
+
+      {"ilpo.latent_actions", T::Int, "0", "|Z|, the number of latent actions; 0: the env's action count", 0, 1024},
+      {"ilpo.net", T::Choice, "mlp", "network family", {}, {}, {"mlp"}},
+      {"ilpo.epochs", T::Int, "5", "epochs of step 1 over the demonstrations (paper: 1000; its code: 100)", 1, 100000},
+      {"ilpo.batch_size", T::Int, "32", "step-1 minibatch size", 1, 1e6},
+      {"ilpo.lr", T::Double, "2e-4", "step-1 Adam learning rate", 0, 1},
+      {"ilpo.beta1", T::Double, "0.5", "step-1 Adam beta1", 0, 0.999999},
+      {"ilpo.normalize", T::Bool, "false", "standardise states and deltas by the dataset's statistics in step 1"},
+      {"ilpo.step1_checkpoint", T::String, "\"\"", "reuse this step-1 checkpoint instead of training step 1"},
+      {"ilpo.share_step1", T::Bool, "false", "train step 1 once (first seed) and reuse it for every seed's step 2"},
+      {"ilpo.remap_batch_size", T::Int, "32", "step-2 minibatch size (updates start once the buffer holds one)", 1, 1e6},
+      {"ilpo.remap_lr", T::Double, "2e-3", "step-2 Adam learning rate", 0, 1},
+      {"ilpo.epsilon", T::Double, "0.2", "probability of a random action while learning online", 0, 1},
+      {"ilpo.label_distance", T::Choice, "state", "closest-latent labelling: distance in state or E_p space", {}, {}, {"state", "embedding"}},
+  };
+  return schema;
+}
+
+const ConfigKey* find_key(const std::string& path) {
+  for (const auto& key : config_schema())
+    if (key.path == path) return &key;
+  return nullptr;
+}
+
+namespace {
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
+std::string nearest_key(const std::string& path) {
+  std::string best;
+  size_t best_distance = SIZE_MAX;
+  for (const auto& key : config_schema()) {
+    // Compare with the whole path and with its last component, so "epoch" finds "ilpo.epochs".
+    const std::string last = key.path.substr(key.path.rfind('.') + 1);
+    const size_t d = std::min(edit_distance(path, key.path), edit_distance(path, last) + 1);
+    if (d < best_distance) best_distance = d, best = key.path;
+  }
+  return best;
+}
+
+std::string describe_allowed(const ConfigKey& key) {
+  std::ostringstream out;
+  if (!key.choices.empty()) {
+    for (size_t i = 0; i < key.choices.size(); ++i) out << (i ? " | " : "") << key.choices[i];
+  } else if (key.min || key.max) {
+    out << (key.min ? std::to_string(*key.min) : "-inf") << " .. " << (key.max ? std::to_string(*key.max) : "inf");
+    std::string text = out.str();
+    // Trim "1.000000" to "1" for readability.
+    auto trim = [](std::string s) {
+      std::string r;
+      std::stringstream in(s);
+      for (std::string word; in >> word;) {
+        if (word.find('.') != std::string::npos && word != "..") {
+          while (!word.empty() && word.back() == '0') word.pop_back();
+          if (!word.empty() && word.back() == '.') word.pop_back();
+        }
+        r += (r.empty() ? "" : " ") + word;
+      }
+      return r;
+    };
+    return trim(text);
+  } else if (key.type == KeyType::Seeds) {
+    out << "non-empty list of ints >= 0, or a count >= 1";
+  }
+  return out.str();
+}
+
+std::string describe_schema(bool markdown) {
+  std::ostringstream out;
+  if (markdown) {
+    out << "# Experiment config keys\n\n"
+        << "Generated by `ilpo config describe --markdown` from the table the validator uses\n"
+        << "(experiments/config/config_schema.cpp); a test fails when this file is out of date.\n"
+        << "Keys are nested YAML maps (`ilpo: {epochs: 5}`) or dotted on the command line\n"
+        << "(`--set ilpo.epochs=5`).\n\n"
+        << "| key | type | default | allowed | meaning |\n| --- | --- | --- | --- | --- |\n";
+    for (const auto& k : config_schema())
+      out << "| `" << k.path << "` | " << to_string(k.type) << " | `" << k.default_yaml << "` | "
+          << describe_allowed(k) << " | " << k.doc << " |\n";
+  } else {
+    for (const auto& k : config_schema()) {
+      out << k.path << " (" << to_string(k.type) << ", default " << k.default_yaml;
+      const std::string allowed = describe_allowed(k);
+      if (!allowed.empty()) out << ", " << allowed;
+      out << ")\n    " << k.doc << "\n";
+    }
+  }
+  return out.str();
+}
+
+}  // namespace ilpo::config

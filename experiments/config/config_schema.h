@@ -1,0 +1,45 @@
+#pragma once
+/// The table of every experiment config key: its type, default, allowed values and meaning.
+/// The validator, `ilpo config describe` and docs/config.md are all generated from this one
+/// table, so documentation and checking cannot drift apart.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ilpo::config {
+
+enum class KeyType {
+  Int,
+  Double,
+  Bool,
+  String,
+  Choice,     ///< a string from `choices`
+  Seeds,      ///< a list of non-negative integers, or a count N meaning 0..N-1
+  StringMap,  ///< a map of string values (environment parameters)
+};
+
+const char* to_string(KeyType type);
+
+struct ConfigKey {
+  std::string path;          ///< dotted, e.g. "ilpo.epochs"
+  KeyType type;
+  std::string default_yaml;  ///< the default, as YAML text
+  std::string doc;           ///< one line
+  std::optional<double> min = std::nullopt;
+  std::optional<double> max = std::nullopt;
+  std::vector<std::string> choices = {};
+};
+
+const std::vector<ConfigKey>& config_schema();
+/// nullptr when `path` is not a key.
+const ConfigKey* find_key(const std::string& path);
+/// The key nearest to `path` by edit distance (for "did you mean" hints).
+std::string nearest_key(const std::string& path);
+
+/// "allowed" column text: a range, the choices, or empty.
+std::string describe_allowed(const ConfigKey& key);
+/// The whole table, as aligned plain text or as a Markdown document (docs/config.md).
+std::string describe_schema(bool markdown);
+
+}  // namespace ilpo::config

@@ -1,0 +1,234 @@
+#include "experiments/config/config_tree.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "envs/input_error.h"
+
+namespace ilpo::config {
+
+namespace {
+
+std::string where(const std::string& source, const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  if (mark.line < 0) return source;
+  return source + ":" + std::to_string(mark.line + 1);
+}
+
+std::string scalar_text(const YAML::Node& node) {
+  if (node.IsScalar()) return node.Scalar();
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a map";
+  return "null";
+}
+
+bool is_prefix_of_some_key(const std::string& prefix) {
+  for (const auto& key : config_schema())
+    if (key.path.rfind(prefix + ".", 0) == 0) return true;
+  return false;
+}
+
+template <class T>
+bool try_as(const YAML::Node& node, T& out) {
+  if (!node.IsScalar()) return false;
+  try {
+    out = node.as<T>();
+    return true;
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+ConfigTree::ConfigTree() : source_("<defaults>") {
+  for (const auto& key : config_schema()) values_[key.path] = YAML::Load(key.default_yaml);
+}
+
+ConfigTree ConfigTree::load_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open config file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return load_string(text.str(), path);
+}
+
+ConfigTree ConfigTree::load_string(const std::string& yaml_text, const std::string& source) {
+  ConfigTree tree;
+  tree.source_ = source;
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+  if (root.IsNull()) return tree;  // an empty file: all defaults
+  if (!root.IsMap()) throw InputError(source + ": expected a map of config keys at the top level");
+  tree.walk(root, "");
+  return tree;
+}
+
+void ConfigTree::walk(const YAML::Node& node, const std::string& prefix) {
+  for (const auto& item : node) {
+    const std::string name = item.first.Scalar();
+    const std::string key = prefix.empty() ? name : prefix + "." + name;
+    const ConfigKey* schema_key = find_key(key);
+    if (schema_key) {
+      set(key, item.second, where(source_, item.first));
+    } else if (is_prefix_of_some_key(key)) {
+      if (!item.second.IsMap())
+        throw InputError(where(source_, item.first) + ": key '" + key + "': expected a map of keys, got " +
+                         scalar_text(item.second));
+      walk(item.second, key);
+    } else {
+      throw InputError(where(source_, item.first) + ": unknown key '" + key + "'; did you mean '" +
+                       nearest_key(key) + "'? (ilpo config describe lists every key)");
+    }
+  }
+}
+
+void ConfigTree::set(const std::string& key, const YAML::Node& node, const std::string& at) {
+  const ConfigKey& k = *find_key(key);
+  const std::string head = at + ": key '" + key + "': ";
+  auto check_range = [&](double v) {
+    if (!std::isfinite(v)) throw InputError(head + "expected a finite number, got " + scalar_text(node));
+    if ((k.min && v < *k.min) || (k.max && v > *k.max))
+      throw InputError(head + "value " + scalar_text(node) + " outside the allowed range " + describe_allowed(k));
+  };
+  switch (k.type) {
+    case KeyType::Int: {
+      int64_t v;
+      if (!try_as(node, v)) throw InputError(head + "expected an integer, got " + scalar_text(node));
+      check_range(static_cast<double>(v));
+      break;
+    }
+    case KeyType::Double: {
+      double v;
+      if (!try_as(node, v)) throw InputError(head + "expected a number, got " + scalar_text(node));
+      check_range(v);
+      break;
+    }
+    case KeyType::Bool: {
+      bool v;
+      if (!try_as(node, v)) throw InputError(head + "expected true or false, got " + scalar_text(node));
+      break;
+    }
+    case KeyType::String:
+      if (!node.IsScalar() && !node.IsNull()) throw InputError(head + "expected a string, got " + scalar_text(node));
+      break;
+    case KeyType::Choice: {
+      const std::string v = node.IsScalar() ? node.Scalar() : "";
+      bool ok = false;
+      for (const auto& c : k.choices) ok = ok || c == v;
+      if (!ok) throw InputError(head + "expected one of " + describe_allowed(k) + ", got " + scalar_text(node));
+      break;
+    }
+    case KeyType::Seeds: {
+      int64_t count;
+      if (try_as(node, count)) {
+        if (count < 1) throw InputError(head + "a seed count must be >= 1, got " + scalar_text(node));
+      } else if (node.IsSequence()) {
+        if (node.size() == 0) throw InputError(head + "the seed list is empty");
+        for (const auto& s : node) {
+          int64_t v;
+          if (!try_as(s, v) || v < 0)
+            throw InputError(head + "seeds must be integers >= 0, got " + scalar_text(s));
+        }
+      } else {
+        throw InputError(head + "expected a list of seeds or a count, got " + scalar_text(node));
+      }
+      break;
+    }
+    case KeyType::StringMap:
+      if (node.IsNull()) break;
+      if (!node.IsMap()) throw InputError(head + "expected a map, got " + scalar_text(node));
+      for (const auto& item : node)
+        if (!item.second.IsScalar())
+          throw InputError(head + "value of '" + item.first.Scalar() + "' must be a scalar, got " +
+                           scalar_text(item.second));
+      break;
+  }
+  values_[key] = YAML::Clone(node);
+}
+
+void ConfigTree::apply_override(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set '" + assignment + "': expected key=value");
+  const std::string key = assignment.substr(0, eq);
+  YAML::Node node;
+  try {
+    node = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::ParserException& e) {
+    throw InputError("--set '" + assignment + "': value is not valid YAML: " + e.msg);
+  }
+  // env.params.NAME=value sets one entry of a map-typed key.
+  for (const auto& k : config_schema()) {
+    if (k.type == KeyType::StringMap && key.rfind(k.path + ".", 0) == 0) {
+      YAML::Node map = YAML::Clone(values_[k.path]);
+      if (!map.IsMap()) map = YAML::Node(YAML::NodeType::Map);
+      map[key.substr(k.path.size() + 1)] = node;
+      set(k.path, map, "--set");
+      return;
+    }
+  }
+  if (!find_key(key))
+    throw InputError("--set: unknown key '" + key + "'; did you mean '" + nearest_key(key) + "'?");
+  set(key, node, "--set");
+}
+
+const YAML::Node& ConfigTree::value(const std::string& key) const {
+  const auto it = values_.find(key);
+  if (it == values_.end()) throw std::logic_error("config key '" + key + "' is not in the schema");
+  return it->second;
+}
+
+int64_t ConfigTree::get_int(const std::string& key) const { return value(key).as<int64_t>(); }
+double ConfigTree::get_double(const std::string& key) const { return value(key).as<double>(); }
+bool ConfigTree::get_bool(const std::string& key) const { return value(key).as<bool>(); }
+std::string ConfigTree::get_string(const std::string& key) const {
+  const YAML::Node& node = value(key);
+  return node.IsNull() ? "" : node.Scalar();
+}
+
+std::vector<uint64_t> ConfigTree::get_seeds(const std::string& key) const {
+  const YAML::Node& node = value(key);
+  std::vector<uint64_t> seeds;
+  if (node.IsScalar()) {
+    for (int64_t s = 0; s < node.as<int64_t>(); ++s) seeds.push_back(static_cast<uint64_t>(s));
+  } else {
+    for (const auto& s : node) seeds.push_back(s.as<uint64_t>());
+  }
+  return seeds;
+}
+
+std::map<std::string, std::string> ConfigTree::get_map(const std::string& key) const {
+  std::map<std::string, std::string> out;
+  const YAML::Node& node = value(key);
+  if (node.IsMap())
+    for (const auto& item : node) out[item.first.Scalar()] = item.second.Scalar();
+  return out;
+}
+
+std::string ConfigTree::to_yaml() const {
+  YAML::Node root(YAML::NodeType::Map);
+  for (const auto& [key, node] : values_) {
+    std::vector<std::string> parts;
+    std::stringstream in(key);
+    for (std::string part; std::getline(in, part, '.');) parts.push_back(part);
+    // yaml-cpp nodes are handles: walk down by reassigning a handle to each child.
+    YAML::Node cursor = root;
+    for (size_t i = 0; i + 1 < parts.size(); ++i) {
+      if (!cursor[parts[i]]) cursor[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      YAML::Node child = cursor[parts[i]];
+      cursor.reset(child);
+    }
+    cursor[parts.back()] = node;
+  }
+  YAML::Emitter out;
+  out << root;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace ilpo::config

@@ -1,0 +1,50 @@
+#pragma once
+/// An experiment config as read from YAML: validated against the schema, with `--set`
+/// overrides applied and every default filled in. Errors are ilpo::InputError with one line that
+/// names the file (and line), the key, and what was expected.
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "experiments/config/config_schema.h"
+
+namespace ilpo::config {
+
+class ConfigTree {
+ public:
+  /// Defaults only.
+  ConfigTree();
+  /// Reads and validates `path`.
+  static ConfigTree load_file(const std::string& path);
+  /// Validates YAML text; `source` names it in errors.
+  static ConfigTree load_string(const std::string& yaml_text, const std::string& source);
+
+  /// Applies "key=value" where value is YAML (`seeds=[1,2]`, `seeds=5`, `ilpo.epochs=3`,
+  /// `env.params.max_episode_steps=100`).
+  void apply_override(const std::string& assignment);
+
+  int64_t get_int(const std::string& key) const;
+  double get_double(const std::string& key) const;
+  bool get_bool(const std::string& key) const;
+  std::string get_string(const std::string& key) const;
+  std::vector<uint64_t> get_seeds(const std::string& key) const;
+  std::map<std::string, std::string> get_map(const std::string& key) const;
+
+  /// The resolved config as nested YAML (written next to the results).
+  std::string to_yaml() const;
+  const std::string& source() const { return source_; }
+
+ private:
+  void set(const std::string& key, const YAML::Node& value, const std::string& where);
+  void walk(const YAML::Node& node, const std::string& prefix);
+  const YAML::Node& value(const std::string& key) const;
+
+  std::string source_;
+  std::map<std::string, YAML::Node> values_;
+};
+
+}  // namespace ilpo::config

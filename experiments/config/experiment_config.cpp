@@ -1,0 +1,56 @@
+#include "experiments/config/experiment_config.h"
+
+#include "envs/experts/expert.h"
+#include "envs/input_error.h"
+#include "envs/registry.h"
+
+namespace ilpo::config {
+
+ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string& default_name) {
+  ExperimentConfig c;
+  c.name = tree.get_string("name");
+  if (c.name.empty()) c.name = default_name;
+  c.method = tree.get_string("method");
+  c.seeds = tree.get_seeds("seeds");
+  c.device = tree.get_string("device");
+  c.threads = static_cast<int>(tree.get_int("threads"));
+
+  c.env.name = tree.get_string("env.name");
+  c.env.params = tree.get_map("env.params");
+  try {
+    const auto env = envs::make_env(c.env.name, c.env.params);  // validates name and parameters
+    c.demos.expert = tree.get_string("demos.generate.expert");
+    c.demos.path = tree.get_string("demos.path");
+    if (c.demos.path.empty() || c.method == "expert") envs::make_expert(c.demos.expert, env->spec());
+  } catch (const InputError& e) {
+    throw InputError(tree.source() + ": " + e.what());
+  }
+  c.demos.steps = tree.get_int("demos.generate.steps");
+  c.demos.noise = tree.get_double("demos.generate.noise");
+  c.demos.seed = static_cast<uint64_t>(tree.get_int("demos.generate.seed"));
+  c.demos.cache_dir = tree.get_string("demos.cache_dir");
+  c.demos.validation_fraction = tree.get_double("demos.validation_fraction");
+
+  c.schedule.interactions = tree.get_int("schedule.interactions");
+  c.schedule.eval_every = tree.get_int("schedule.eval_every");
+  c.schedule.eval_episodes = static_cast<int>(tree.get_int("schedule.eval_episodes"));
+
+  methods::IlpoOptions& o = c.ilpo;
+  o.latent_actions = static_cast<int>(tree.get_int("ilpo.latent_actions"));
+  o.step1_epochs = static_cast<int>(tree.get_int("ilpo.epochs"));
+  o.step1_batch_size = tree.get_int("ilpo.batch_size");
+  o.step1_adam.lr = tree.get_double("ilpo.lr");
+  o.step1_adam.beta1 = tree.get_double("ilpo.beta1");
+  o.normalise = tree.get_bool("ilpo.normalize");
+  o.step1_checkpoint = tree.get_string("ilpo.step1_checkpoint");
+  o.step2_batch_size = tree.get_int("ilpo.remap_batch_size");
+  o.step2_adam.lr = tree.get_double("ilpo.remap_lr");
+  o.epsilon = tree.get_double("ilpo.epsilon");
+  o.label_distance = methods::parse_label_distance(tree.get_string("ilpo.label_distance"));
+  o.threads = c.threads;
+  o.device = c.device;
+  c.share_step1 = tree.get_bool("ilpo.share_step1");
+  return c;
+}
+
+}  // namespace ilpo::config

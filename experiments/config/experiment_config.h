@@ -1,0 +1,54 @@
+#pragma once
+/// The typed form of an experiment config: what the runner needs, in plain structs. Built from a
+/// validated ConfigTree; nothing below experiments/ ever sees YAML.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "envs/env_params.h"
+#include "experiments/config/config_tree.h"
+#include "ilpo/methods/ilpo/ilpo_options.h"
+
+namespace ilpo::config {
+
+struct EnvConfig {
+  std::string name;
+  envs::EnvParams params;
+};
+
+struct DemoConfig {
+  std::string path;  ///< existing dataset; empty: generate into cache_dir
+  std::string expert;
+  int64_t steps = 0;
+  double noise = 0.0;
+  uint64_t seed = 0;
+  std::string cache_dir;
+  double validation_fraction = 0.1;
+};
+
+struct ScheduleConfig {
+  int64_t interactions = 0;
+  int64_t eval_every = 0;
+  int eval_episodes = 0;
+};
+
+struct ExperimentConfig {
+  std::string name;
+  std::string method;
+  std::vector<uint64_t> seeds;
+  std::string device;
+  int threads = 1;
+  EnvConfig env;
+  DemoConfig demos;
+  ScheduleConfig schedule;
+  methods::IlpoOptions ilpo;  ///< seed and device are filled per run
+  bool share_step1 = false;
+};
+
+/// Converts a validated tree; `default_name` is used when the config's name is empty. Checks
+/// what the per-key validation cannot (the env exists, its parameters are valid, the expert
+/// exists for it) and throws ilpo::InputError naming the config's source.
+ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string& default_name);
+
+}  // namespace ilpo::config

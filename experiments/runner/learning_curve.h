@@ -1,0 +1,47 @@
+#pragma once
+/// Learning-curve rows and their CSV form. The first eight columns are fixed
+/// (env, method, seed, interactions, return_mean, return_std, episodes, wall_seconds); a method's
+/// metrics follow as further columns, in order of first appearance. Columns are only ever added.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ilpo/methods/method.h"
+
+namespace ilpo::runner {
+
+struct CurveRow {
+  std::string env;
+  std::string method;
+  uint64_t seed = 0;
+  int64_t interactions = 0;
+  double return_mean = 0.0;
+  double return_std = 0.0;
+  int episodes = 0;
+  double wall_seconds = 0.0;
+  std::vector<methods::Metric> metrics;
+};
+
+/// The whole CSV text for `rows` (header included).
+std::string to_csv(const std::vector<CurveRow>& rows);
+
+/// What one run reached, for the summary line and summary.csv.
+struct RunSummary {
+  std::string env;
+  std::string method;
+  uint64_t seed = 0;
+  double final_return = 0.0;
+  double best_return = 0.0;
+  /// First evaluation at or above the expert's return; -1 when never.
+  int64_t interactions_to_expert = -1;
+  double expert_return = 0.0;
+  double random_return = 0.0;
+  double final_score = 0.0;  ///< (R - R_random) / (R_expert - R_random)
+};
+
+RunSummary summarize(const std::vector<CurveRow>& rows, double expert_return, double random_return);
+std::string to_csv(const std::vector<RunSummary>& summaries);
+std::string describe(const RunSummary& summary);
+
+}  // namespace ilpo::runner

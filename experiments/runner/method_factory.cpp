@@ -1,0 +1,33 @@
+#include "experiments/runner/method_factory.h"
+
+#include <filesystem>
+
+#include "envs/input_error.h"
+#include "envs/random.h"
+#include "ilpo/methods/ilpo/ilpo_method.h"
+#include "ilpo/methods/reference_methods.h"
+
+namespace ilpo::runner {
+
+bool method_uses_demonstrations(const std::string& method) { return method == "ilpo"; }
+
+std::unique_ptr<methods::Method> make_method(const config::ExperimentConfig& config, const envs::EnvSpec& spec,
+                                             const data::TransitionSplit& demos, uint64_t seed,
+                                             const std::string& run_dir) {
+  if (config.method == "random") return std::make_unique<methods::RandomMethod>(spec.num_actions, seed);
+  if (config.method == "expert") return std::make_unique<methods::ExpertMethod>(config.demos.expert, spec);
+  if (config.method == "ilpo") {
+    methods::IlpoOptions options = config.ilpo;
+    options.seed = seed;
+    if (config.share_step1 && options.step1_checkpoint.empty() && seed != config.seeds.front()) {
+      // Reuse the first seed's step 1 (saved by its run) for every later seed's step 2.
+      const auto first = std::filesystem::path(run_dir).parent_path() /
+                         ("seed_" + std::to_string(config.seeds.front())) / "step1.pt";
+      options.step1_checkpoint = first.string();
+    }
+    return std::make_unique<methods::IlpoMethod>(options, spec, demos);
+  }
+  throw InputError("unknown method '" + config.method + "'");
+}
+
+}  // namespace ilpo::runner

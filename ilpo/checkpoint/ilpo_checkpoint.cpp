@@ -1,0 +1,265 @@
+#include "ilpo/checkpoint/ilpo_checkpoint.h"
+
+#include <filesystem>
+#include <system_error>
+#include <unistd.h>
+
+#include <torch/torch.h>
+
+#include "envs/input_error.h"
+
+namespace ilpo::checkpoint {
+namespace {
+
+constexpr int64_t kVersion = 1;
+constexpr const char* kStep1Format = "ilpo.step1";
+constexpr const char* kStep2Format = "ilpo.step2";
+
+using torch::serialize::InputArchive;
+using torch::serialize::OutputArchive;
+
+// --- reading values back with errors that name the file and the key
+
+struct Reader {
+  InputArchive& archive;
+  const std::string& path;
+
+  c10::IValue value(const std::string& key) {
+    c10::IValue v;
+    if (!archive.try_read(key, v)) throw InputError(path + ": checkpoint lacks '" + key + "'");
+    return v;
+  }
+  int64_t integer(const std::string& key) { return value(key).toInt(); }
+  double real(const std::string& key) { return value(key).toDouble(); }
+  bool boolean(const std::string& key) { return value(key).toBool(); }
+  std::string string(const std::string& key) { return value(key).toStringRef(); }
+  std::vector<int64_t> ints(const std::string& key) { return value(key).toIntVector(); }
+  InputArchive nested(const std::string& key) {
+    InputArchive sub;
+    if (!archive.try_read(key, sub)) throw InputError(path + ": checkpoint lacks '" + key + "'");
+    return sub;
+  }
+};
+
+// --- options and summary <-> archives
+
+OutputArchive write_options(const nets::LatentModelOptions& o) {
+  OutputArchive a;
+  a.write("kind", std::string(nets::to_string(o.kind)));
+  a.write("observation_shape", c10::IValue(o.observation_shape));
+  a.write("latents", o.latents);
+  a.write("encoder_hidden", o.encoder_hidden);
+  a.write("embedding", o.embedding);
+  a.write("latent_embedding", o.latent_embedding);
+  a.write("decoder_hidden", o.decoder_hidden);
+  a.write("leak", o.leak);
+  a.write("split_first_layer", o.split_first_layer);
+  return a;
+}
+
+nets::LatentModelOptions read_latent_options(Reader r) {
+  nets::LatentModelOptions o;
+  o.kind = nets::parse_net_kind(r.string("kind"));
+  o.observation_shape = r.ints("observation_shape");
+  o.latents = r.integer("latents");
+  o.encoder_hidden = r.integer("encoder_hidden");
+  o.embedding = r.integer("embedding");
+  o.latent_embedding = r.integer("latent_embedding");
+  o.decoder_hidden = r.integer("decoder_hidden");
+  o.leak = r.real("leak");
+  o.split_first_layer = r.boolean("split_first_layer");
+  return o;
+}
+
+OutputArchive write_options(const nets::ActionRemapOptions& o) {
+  OutputArchive a;
+  a.write("kind", std::string(nets::to_string(o.kind)));
+  a.write("observation_shape", c10::IValue(o.observation_shape));
+  a.write("latents", o.latents);
+  a.write("num_actions", o.num_actions);
+  a.write("encoder_hidden", o.encoder_hidden);
+  a.write("embedding", o.embedding);
+  a.write("latent_embedding", o.latent_embedding);
+  a.write("hidden1", o.hidden1);
+  a.write("hidden2", o.hidden2);
+  a.write("leak", o.leak);
+  return a;
+}
+
+nets::ActionRemapOptions read_remap_options(Reader r) {
+  nets::ActionRemapOptions o;
+  o.kind = nets::parse_net_kind(r.string("kind"));
+  o.observation_shape = r.ints("observation_shape");
+  o.latents = r.integer("latents");
+  o.num_actions = r.integer("num_actions");
+  o.encoder_hidden = r.integer("encoder_hidden");
+  o.embedding = r.integer("embedding");
+  o.latent_embedding = r.integer("latent_embedding");
+  o.hidden1 = r.integer("hidden1");
+  o.hidden2 = r.integer("hidden2");
+  o.leak = r.real("leak");
+  return o;
+}
+
+OutputArchive write_summary(const methods::Step1Summary& s) {
+  OutputArchive a;
+  a.write("epochs", static_cast<int64_t>(s.epochs));
+  a.write("steps", s.steps);
+  a.write("batch_size", s.batch_size);
+  a.write("lr", s.adam.lr);
+  a.write("beta1", s.adam.beta1);
+  a.write("beta2", s.adam.beta2);
+  a.write("eps", s.adam.eps);
+  a.write("normalise", s.normalise);
+  a.write("seed", static_cast<int64_t>(s.seed));  // bit pattern kept; cast back on reading
+  a.write("l_min", s.l_min);
+  a.write("l_exp", s.l_exp);
+  a.write("val_l_min", s.val_l_min);
+  return a;
+}
+
+methods::Step1Summary read_summary(Reader r) {
+  methods::Step1Summary s;
+  s.epochs = static_cast<int>(r.integer("epochs"));
+  s.steps = r.integer("steps");
+  s.batch_size = r.integer("batch_size");
+  s.adam.lr = r.real("lr");
+  s.adam.beta1 = r.real("beta1");
+  s.adam.beta2 = r.real("beta2");
+  s.adam.eps = r.real("eps");
+  s.normalise = r.boolean("normalise");
+  s.seed = static_cast<uint64_t>(r.integer("seed"));
+  s.l_min = r.real("l_min");
+  s.l_exp = r.real("l_exp");
+  s.val_l_min = r.real("val_l_min");
+  return s;
+}
+
+// --- files
+
+void write_atomically(OutputArchive& archive, const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  std::error_code ec;
+  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
+  const fs::path temp = target.string() + ".tmp-" + std::to_string(::getpid());
+  try {
+    archive.save_to(temp.string());
+  } catch (const c10::Error& e) {
+    fs::remove(temp, ec);
+    throw InputError(path + ": cannot write checkpoint: " + e.what_without_backtrace());
+  }
+  fs::rename(temp, target, ec);
+  if (ec) {
+    fs::remove(temp, ec);
+    throw InputError(path + ": cannot move checkpoint into place: " + ec.message());
+  }
+}
+
+InputArchive open(const std::string& path, const std::string& format) {
+  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such checkpoint file");
+  InputArchive archive;
+  try {
+    archive.load_from(path, c10::Device("cpu"));
+  } catch (const c10::Error& e) {
+    throw InputError(path + ": not a readable checkpoint: " + e.what_without_backtrace());
+  }
+  Reader r{archive, path};
+  c10::IValue tag;
+  if (!archive.try_read("format", tag) || !tag.isString())
+    throw InputError(path + ": not an ilpo checkpoint (no format tag)");
+  if (tag.toStringRef() != format)
+    throw InputError(path + ": checkpoint format is '" + tag.toStringRef() + "', expected '" +
+                     format + "'");
+  const int64_t version = r.integer("version");
+  if (version != kVersion)
+    throw InputError(path + ": checkpoint version " + std::to_string(version) +
+                     " (this build reads version " + std::to_string(kVersion) + ")");
+  return archive;
+}
+
+void write_step1_parts(OutputArchive& root, const nets::LatentModel& model,
+                       const methods::Step1Summary& summary) {
+  OutputArchive options = write_options(model->options());
+  root.write("latent_model_options", options);
+  OutputArchive weights;
+  model->save(weights);
+  root.write("latent_model", weights);
+  OutputArchive s = write_summary(summary);
+  root.write("step1_summary", s);
+}
+
+template <typename ModuleHolder>
+void load_weights(ModuleHolder& module, Reader& r, const std::string& key) {
+  InputArchive weights = r.nested(key);
+  try {
+    module->load(weights);
+  } catch (const c10::Error& e) {
+    throw InputError(r.path + ": '" + key + "' does not match its options: " +
+                     e.what_without_backtrace());
+  }
+}
+
+Step1Checkpoint read_step1_parts(InputArchive& root, const std::string& path,
+                                 const c10::Device& device) {
+  Reader r{root, path};
+  InputArchive options = r.nested("latent_model_options");
+  InputArchive summary = r.nested("step1_summary");
+  Step1Checkpoint c;
+  c.model = nets::LatentModel(read_latent_options(Reader{options, path}));
+  load_weights(c.model, r, "latent_model");
+  c.model->to(device);
+  c.model->eval();
+  c.summary = read_summary(Reader{summary, path});
+  return c;
+}
+
+}  // namespace
+
+void save_step1(const std::string& path, const nets::LatentModel& model,
+                const methods::Step1Summary& summary) {
+  OutputArchive root;
+  root.write("format", std::string(kStep1Format));
+  root.write("version", kVersion);
+  write_step1_parts(root, model, summary);
+  write_atomically(root, path);
+}
+
+Step1Checkpoint load_step1(const std::string& path, const c10::Device& device) {
+  InputArchive root = open(path, kStep1Format);
+  return read_step1_parts(root, path, device);
+}
+
+void save_step2(const std::string& path, const nets::LatentModel& model,
+                const methods::Step1Summary& summary, const nets::ActionRemap& remap,
+                int64_t remap_updates) {
+  OutputArchive root;
+  root.write("format", std::string(kStep2Format));
+  root.write("version", kVersion);
+  write_step1_parts(root, model, summary);
+  OutputArchive options = write_options(remap->options());
+  root.write("action_remap_options", options);
+  OutputArchive weights;
+  remap->save(weights);
+  root.write("action_remap", weights);
+  root.write("remap_updates", remap_updates);
+  write_atomically(root, path);
+}
+
+Step2Checkpoint load_step2(const std::string& path, const c10::Device& device) {
+  InputArchive root = open(path, kStep2Format);
+  Step1Checkpoint step1 = read_step1_parts(root, path, device);
+  Reader r{root, path};
+  InputArchive options = r.nested("action_remap_options");
+  Step2Checkpoint c;
+  c.model = step1.model;
+  c.summary = step1.summary;
+  c.remap = nets::ActionRemap(read_remap_options(Reader{options, path}));
+  load_weights(c.remap, r, "action_remap");
+  c.remap->to(device);
+  c.remap->eval();
+  c.remap_updates = r.integer("remap_updates");
+  return c;
+}
+
+}  // namespace ilpo::checkpoint

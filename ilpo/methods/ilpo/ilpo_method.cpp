@@ -1,0 +1,236 @@
+#include "ilpo/methods/ilpo/ilpo_method.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <cmath>
+#include <stdexcept>
+
+#include <spdlog/spdlog.h>
+#include <torch/torch.h>
+
+#include "ilpo/checkpoint/ilpo_checkpoint.h"
+#include "ilpo/common/device.h"
+#include "ilpo/common/seeding.h"
+#include "ilpo/methods/ilpo/latent_labeling.h"
+
+namespace ilpo::methods {
+namespace {
+
+constexpr size_t kLossWindow = 50;  // step2_loss is the mean of the last this many updates
+
+// Streams of envs::derive_seed(seed, stream) that ILPO draws from (the runner uses others).
+constexpr uint64_t kShuffleStream = 101, kExploreStream = 102, kReplayStream = 103;
+
+void check_positive(bool ok, const std::string& what) {
+  if (!ok) throw InputError("ilpo: " + what);
+}
+
+}  // namespace
+
+void validate(const IlpoOptions& o) {
+  check_positive(o.latent_actions >= 0, "latent_actions must be >= 0 (0: the number of actions)");
+  check_positive(o.step1_epochs >= 0, "step1_epochs must be >= 0");
+  check_positive(o.step1_batch_size >= 1, "step1_batch_size must be >= 1");
+  check_positive(o.step2_batch_size >= 1, "step2_batch_size must be >= 1");
+  check_positive(o.epsilon >= 0.0 && o.epsilon <= 1.0, "epsilon must lie in [0, 1]");
+  check_positive(o.threads >= 1, "threads must be >= 1");
+  for (const auto* adam : {&o.step1_adam, &o.step2_adam}) {
+    check_positive(adam->lr > 0.0, "Adam lr must be positive");
+    check_positive(adam->beta1 >= 0.0 && adam->beta1 < 1.0 && adam->beta2 >= 0.0 && adam->beta2 < 1.0,
+                   "Adam betas must lie in [0, 1)");
+    check_positive(adam->eps > 0.0, "Adam eps must be positive");
+  }
+}
+
+IlpoMethod::IlpoMethod(IlpoOptions options, envs::EnvSpec spec, data::TransitionSplit demonstrations)
+    : options_(std::move(options)),
+      spec_(std::move(spec)),
+      demos_(std::move(demonstrations)),
+      device_(common::parse_device(options_.device)),
+      explore_rng_(envs::derive_seed(options_.seed, kExploreStream)) {
+  validate(options_);
+  if (spec_.num_actions < 1) throw InputError("ilpo: " + spec_.name + " has no actions");
+  if (options_.net_kind == nets::NetKind::Mlp &&
+      spec_.observation_space.dtype != envs::ObsDtype::Float32)
+    throw InputError("ilpo: " + spec_.name + " observes images; the mlp networks read vectors");
+  latents_ = options_.latent_actions > 0 ? options_.latent_actions : spec_.num_actions;
+  obs_shape_ = spec_.observation_space.shape;
+  common::set_torch_threads(options_.threads);
+  common::seed_torch(options_.seed);
+
+  nets::LatentModelOptions model_options;
+  model_options.kind = options_.net_kind;
+  model_options.observation_shape = obs_shape_;
+  model_options.latents = latents_;
+  model_ = nets::LatentModel(model_options);
+  model_->to(device_);
+
+  nets::ActionRemapOptions remap_options;
+  remap_options.kind = options_.net_kind;
+  remap_options.observation_shape = obs_shape_;
+  remap_options.latents = latents_;
+  remap_options.num_actions = spec_.num_actions;
+  remap_ = nets::ActionRemap(remap_options);
+  remap_->to(device_);
+}
+
+void IlpoMethod::train_offline() {
+  if (trained_) throw std::logic_error("ilpo: train_offline called twice");
+  if (!options_.step1_checkpoint.empty()) {
+    checkpoint::Step1Checkpoint loaded = checkpoint::load_step1(options_.step1_checkpoint, device_);
+    const auto& lo = loaded.model->options();
+    if (lo.observation_shape != obs_shape_ || lo.latents != latents_ || lo.kind != options_.net_kind)
+      throw InputError(options_.step1_checkpoint + ": step-1 model has " +
+                       std::to_string(lo.latents) + " latents of kind " + nets::to_string(lo.kind) +
+                       " for a different observation shape or |Z| than this run needs (" +
+                       std::to_string(latents_) + " latents, " + nets::to_string(options_.net_kind) + ")");
+    if (loaded.summary.normalise != options_.normalise)
+      throw InputError(options_.step1_checkpoint + ": step-1 model was trained with normalise=" +
+                       (loaded.summary.normalise ? "true" : "false") + ", options say " +
+                       (options_.normalise ? "true" : "false"));
+    model_ = loaded.model;
+    step1_summary_ = loaded.summary;
+    spdlog::info("ilpo: loaded step 1 from {} ({} epochs, val L_min {:.5f})",
+                 options_.step1_checkpoint, step1_summary_.epochs, step1_summary_.val_l_min);
+  } else {
+    Step1Options s1;
+    s1.epochs = options_.step1_epochs;
+    s1.batch_size = options_.step1_batch_size;
+    s1.adam = options_.step1_adam;
+    s1.normalise = options_.normalise;
+    s1.seed = envs::derive_seed(options_.seed, kShuffleStream);
+    Step1Trainer trainer(model_, s1);
+    step1_summary_ = trainer.fit(demos_.train, demos_.validation, epoch_callback_);
+    step1_summary_.seed = options_.seed;
+    step1_history_ = trainer.history();
+  }
+  model_->eval();
+  RemapLearnerOptions s2;
+  s2.batch_size = options_.step2_batch_size;
+  s2.adam = options_.step2_adam;
+  s2.seed = envs::derive_seed(options_.seed, kReplayStream);
+  learner_ = std::make_unique<RemapLearner>(remap_, s2);
+  trained_ = true;
+  compute_offline_diagnostics();
+}
+
+void IlpoMethod::compute_offline_diagnostics() {
+  const data::Transitions& val = demos_.validation;
+  if (val.size() == 0) return;
+  torch::NoGradGuard no_grad;
+  const torch::Tensor s = val.states.to(device_, torch::kFloat32);
+  const torch::Tensor s2 = val.next_states.to(device_, torch::kFloat32);
+  const torch::Tensor chosen = model_->policy_logits(model_->to_model_states(s)).argmax(1);
+  const torch::Tensor share = torch::bincount(chosen.cpu(), {}, latents_).max().to(torch::kFloat64) /
+                              static_cast<double>(val.size());
+  val_policy_top_share_ = share.item<double>();
+  if (val.actions.defined() && val.actions.numel() == val.size()) {
+    const torch::Tensor labels = closest_latents(*model_, s, s2, options_.label_distance);
+    val_label_agreement_ = label_agreement(labels, val.actions, latents_, spec_.num_actions).agreement;
+  }
+}
+
+void IlpoMethod::require_trained(const char* what) const {
+  if (!trained_) throw std::logic_error(std::string("ilpo: ") + what + " before train_offline");
+}
+
+torch::Tensor IlpoMethod::observations_tensor(const std::vector<float>& values, int64_t rows) const {
+  std::vector<int64_t> shape{rows};
+  shape.insert(shape.end(), obs_shape_.begin(), obs_shape_.end());
+  return torch::from_blob(const_cast<float*>(values.data()), shape, torch::kFloat32).to(device_);
+}
+
+torch::Tensor IlpoMethod::greedy_actions(const torch::Tensor& raw_states) {
+  torch::NoGradGuard no_grad;
+  const torch::Tensor s = model_->to_model_states(raw_states);
+  const torch::Tensor z = model_->policy_logits(s).argmax(1);
+  return remap_->forward(s, z).argmax(1).cpu();
+}
+
+int IlpoMethod::act_online(const envs::Env&, const envs::Observation& observation) {
+  require_trained("act_online");
+  ++acted_;
+  if (explore_rng_.bernoulli(options_.epsilon)) {
+    ++explored_;
+    return explore_rng_.uniform_int(spec_.num_actions);
+  }
+  return static_cast<int>(greedy_actions(observations_tensor(observation.values, 1)).item<int64_t>());
+}
+
+void IlpoMethod::observe_online(const OnlineTransition& t) {
+  require_trained("observe_online");
+  const torch::Tensor s = observations_tensor(t.observation.values, 1);
+  const torch::Tensor s2 = observations_tensor(t.result.observation.values, 1);
+  const int64_t z = closest_latents(*model_, s, s2, options_.label_distance).item<int64_t>();
+  {
+    torch::NoGradGuard no_grad;
+    learner_->add(model_->to_model_states(s), z, t.action);
+  }
+  if (const auto loss = learner_->update()) {
+    recent_losses_.push_back(*loss);
+    if (recent_losses_.size() > kLossWindow) recent_losses_.pop_front();
+  }
+}
+
+void IlpoMethod::act_greedy(envs::VectorEnv& envs, std::vector<int>& actions) {
+  require_trained("act_greedy");
+  const torch::Tensor a = greedy_actions(observations_tensor(envs.observations().values, envs.size()));
+  actions.resize(static_cast<size_t>(envs.size()));
+  const int64_t* p = a.data_ptr<int64_t>();
+  for (int i = 0; i < envs.size(); ++i) actions[static_cast<size_t>(i)] = static_cast<int>(p[i]);
+}
+
+std::vector<Metric> IlpoMethod::metrics() const {
+  std::vector<Metric> m;
+  m.push_back({"step1_epochs", static_cast<double>(step1_summary_.epochs)});
+  m.push_back({"step1_l_min", step1_summary_.l_min});
+  m.push_back({"step1_l_exp", step1_summary_.l_exp});
+  m.push_back({"step1_val_l_min", step1_summary_.val_l_min});
+  const double nan = std::nan("");
+  m.push_back({"step1_val_label_agreement", val_label_agreement_.value_or(nan)});
+  m.push_back({"step1_val_policy_top_share", val_policy_top_share_.value_or(nan)});
+  const int64_t rows = learner_ ? learner_->size() : 0;
+  m.push_back({"step2_buffer", static_cast<double>(rows)});
+  m.push_back({"step2_updates", static_cast<double>(learner_ ? learner_->updates() : 0)});
+  double loss = nan;
+  if (!recent_losses_.empty()) {
+    loss = 0.0;
+    for (double l : recent_losses_) loss += l;
+    loss /= static_cast<double>(recent_losses_.size());
+  }
+  m.push_back({"step2_loss", loss});
+  m.push_back({"step2_explore_fraction",
+               acted_ > 0 ? static_cast<double>(explored_) / static_cast<double>(acted_) : nan});
+  double agreement = nan, accuracy = nan, top_share = nan;
+  if (rows > 0) {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor z = learner_->latents(), a = learner_->actions();
+    agreement = label_agreement(z, a, latents_, spec_.num_actions).agreement;
+    top_share = torch::bincount(z, {}, latents_).max().item<double>() / static_cast<double>(rows);
+    const torch::Tensor predicted = remap_.ptr()->forward(learner_->states().to(device_), z.to(device_)).argmax(1).cpu();
+    accuracy = predicted.eq(a).to(torch::kFloat64).mean().item<double>();
+  }
+  m.push_back({"step2_label_agreement", agreement});
+  m.push_back({"step2_label_top_share", top_share});
+  m.push_back({"step2_remap_accuracy", accuracy});
+  return m;
+}
+
+void IlpoMethod::save_step1(const std::string& path) const {
+  require_trained("save_step1");
+  checkpoint::save_step1(path, model_, step1_summary_);
+}
+
+void IlpoMethod::save_step2(const std::string& path) const {
+  require_trained("save_step2");
+  checkpoint::save_step2(path, model_, step1_summary_, remap_, learner_->updates());
+}
+
+void IlpoMethod::save_checkpoint(const std::string& dir) const {
+  if (!trained_) return;  // nothing learned yet
+  const std::filesystem::path d(dir);
+  save_step1((d / kStep1CheckpointFile).string());
+  save_step2((d / kStep2CheckpointFile).string());
+}
+
+}  // namespace ilpo::methods

@@ -1,0 +1,96 @@
+#pragma once
+/// ILPO (Edwards et al., ICML 2019) as a methods::Method.
+///
+/// train_offline() runs step 1 on the demonstrations (or loads a step-1 checkpoint). Online,
+/// act_online picks z* = argmax π(z|s), a = argmax π_ξ(a|z*, s), and a uniformly random action
+/// with probability epsilon; observe_online labels the transition with the closest latent, stores
+/// (s, z, a) and takes one remapping step once a batch is stored. act_greedy is the same policy
+/// without exploration, batched over all copies of a VectorEnv in one forward pass.
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <c10/core/Device.h>
+
+#include "envs/env_spec.h"
+#include "envs/random.h"
+#include "ilpo/data/transitions.h"
+#include "ilpo/methods/ilpo/ilpo_options.h"
+#include "ilpo/methods/ilpo/remap_learner.h"
+#include "ilpo/methods/ilpo/step1_trainer.h"
+#include "ilpo/methods/method.h"
+#include "ilpo/nets/action_remap.h"
+#include "ilpo/nets/latent_model.h"
+
+namespace ilpo::methods {
+
+class IlpoMethod : public Method {
+ public:
+  /// Seeds LibTorch with options.seed and builds both networks (so their initial weights depend
+  /// on the seed only), sets the thread count, and keeps the demonstrations for train_offline.
+  /// Throws ilpo::InputError for bad options or an observation space the networks cannot read.
+  IlpoMethod(IlpoOptions options, envs::EnvSpec spec, data::TransitionSplit demonstrations);
+
+  std::string name() const override { return "ilpo"; }
+  void train_offline() override;
+  bool learns_online() const override { return true; }
+  int act_online(const envs::Env& env, const envs::Observation& observation) override;
+  /// `transition.result.observation` must be the state the action led to (the terminal state
+  /// when the episode ended), not the first state of the next episode.
+  void observe_online(const OnlineTransition& transition) override;
+  void act_greedy(envs::VectorEnv& envs, std::vector<int>& actions) override;
+  std::vector<Metric> metrics() const override;
+
+  /// Called after every step-1 epoch (set before train_offline).
+  void set_epoch_callback(Step1EpochCallback callback) { epoch_callback_ = std::move(callback); }
+  const std::vector<Step1EpochStats>& step1_history() const { return step1_history_; }
+  const Step1Summary& step1_summary() const { return step1_summary_; }
+  /// Writes step 1 (networks, normalisation, summary) to `path` (after train_offline).
+  void save_step1(const std::string& path) const;
+  /// Writes steps 1 and 2 to `path`.
+  void save_step2(const std::string& path) const;
+  /// Writes `dir`/ilpo_step1.pt (reusable as options.step1_checkpoint) and `dir`/ilpo_step2.pt
+  /// (checkpoint::load_step2); nothing before train_offline.
+  void save_checkpoint(const std::string& dir) const override;
+  static constexpr const char* kStep1CheckpointFile = "ilpo_step1.pt";
+  static constexpr const char* kStep2CheckpointFile = "ilpo_step2.pt";
+
+  const IlpoOptions& options() const { return options_; }
+  int64_t num_latents() const { return latents_; }
+  nets::LatentModel latent_model() const { return model_; }
+  nets::ActionRemap action_remap() const { return remap_; }
+  const RemapLearner* remap_learner() const { return learner_.get(); }
+
+ private:
+  torch::Tensor observations_tensor(const std::vector<float>& values, int64_t rows) const;
+  /// Greedy actions for raw observation rows (N x ...), as int64 on the CPU.
+  torch::Tensor greedy_actions(const torch::Tensor& raw_states);
+  void compute_offline_diagnostics();
+  void require_trained(const char* what) const;
+
+  IlpoOptions options_;
+  envs::EnvSpec spec_;
+  data::TransitionSplit demos_;
+  c10::Device device_;
+  int64_t latents_ = 0;
+  std::vector<int64_t> obs_shape_;
+  nets::LatentModel model_{nullptr};
+  nets::ActionRemap remap_{nullptr};
+  std::unique_ptr<RemapLearner> learner_;
+  envs::Rng explore_rng_;
+  Step1EpochCallback epoch_callback_;
+  std::vector<Step1EpochStats> step1_history_;
+  Step1Summary step1_summary_;
+  bool trained_ = false;
+
+  // Diagnostics (never used for training).
+  std::optional<double> val_label_agreement_, val_policy_top_share_;
+  std::deque<double> recent_losses_;
+  int64_t explored_ = 0, acted_ = 0;
+};
+
+}  // namespace ilpo::methods

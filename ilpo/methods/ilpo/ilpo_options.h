@@ -1,0 +1,65 @@
+#pragma once
+/// Every hyperparameter of ILPO in one struct (no LibTorch here, so the runner's config layer can
+/// include it cheaply). Defaults follow the paper's vector setting and the project's DESIGN.md.
+
+#include <cstdint>
+#include <string>
+
+#include "envs/input_error.h"
+#include "ilpo/common/adam_config.h"
+#include "ilpo/nets/net_kind.h"
+
+namespace ilpo::methods {
+
+/// How step 2 finds the closest latent for an observed transition (s, s').
+enum class LabelDistance {
+  /// argmin_z || s' - (s + G(E_p(s), z)) ||, measured in the model's coordinates: when the model
+  /// normalises, each dimension of Δ is divided by its std (the same metric L_min assigns by).
+  State,
+  /// argmin_z || E_p(s') - E_p(s + G(E_p(s), z)) ||.
+  Embedding,
+};
+
+inline const char* to_string(LabelDistance d) {
+  return d == LabelDistance::State ? "state" : "embedding";
+}
+/// "state" or "embedding"; throws ilpo::InputError otherwise.
+inline LabelDistance parse_label_distance(const std::string& name) {
+  if (name == "state") return LabelDistance::State;
+  if (name == "embedding") return LabelDistance::Embedding;
+  throw InputError("label_distance '" + name + "': expected state or embedding");
+}
+
+struct IlpoOptions {
+  // --- model
+  int latent_actions = 0;  ///< |Z|; 0 means the environment's number of actions
+  nets::NetKind net_kind = nets::NetKind::Mlp;
+
+  // --- step 1 (offline): L_min + L_exp on the demonstrations
+  int step1_epochs = 5;
+  int64_t step1_batch_size = 32;
+  common::AdamConfig step1_adam{2e-4, 0.5, 0.999, 1e-8};
+  /// Standardise states and Δ per dimension by the training set's mean/std before step 1. The
+  /// statistics are stored in the model (and its checkpoint), so step 2 uses them too.
+  bool normalise = false;
+  /// Non-empty: train_offline() loads this step-1 checkpoint instead of training. Its |Z| and
+  /// normalisation must agree with latent_actions (when set) and normalise; the step-1 training
+  /// fields above are then not used (the checkpoint records the ones it was trained with).
+  std::string step1_checkpoint;
+
+  // --- step 2 (online): action remapping
+  int64_t step2_batch_size = 32;  ///< also the buffer size at which updates start
+  common::AdamConfig step2_adam{2e-3, 0.9, 0.999, 1e-8};
+  double epsilon = 0.2;  ///< probability of a uniformly random action in act_online
+  LabelDistance label_distance = LabelDistance::State;
+
+  // --- runtime
+  int threads = 1;  ///< LibTorch intra-op threads (process-wide setting)
+  uint64_t seed = 0;
+  std::string device = "cpu";  ///< "cpu", "cuda" or "cuda:N"
+};
+
+/// Throws ilpo::InputError naming the first field out of range.
+void validate(const IlpoOptions& options);
+
+}  // namespace ilpo::methods

@@ -1,0 +1,32 @@
+#pragma once
+/// Step 2's labels: which latent action best explains an observed transition (s, s'), and, for
+/// diagnostics only, how well such labels agree with the true actions.
+
+#include <cstdint>
+#include <vector>
+
+#include <torch/types.h>
+
+#include "ilpo/methods/ilpo/ilpo_options.h"
+#include "ilpo/nets/latent_model.h"
+
+namespace ilpo::methods {
+
+/// z_t = argmin_z distance(s', s + G(E_p(s), z)) for raw states B x ... and raw next states
+/// B x ...; returns int64 B on the model's device. No gradients. See LabelDistance for the metric.
+torch::Tensor closest_latents(nets::LatentModelImpl& model, const torch::Tensor& raw_states,
+                              const torch::Tensor& raw_next_states, LabelDistance distance);
+
+/// Agreement between latent labels and true actions under the best latent -> action map (each
+/// latent sent to the action it co-occurs with most often). Diagnostic only: ILPO never trains
+/// on it.
+struct LabelAgreement {
+  double agreement = 0.0;             ///< fraction of rows whose mapped label equals the action
+  std::vector<int64_t> latent_to_action;  ///< the map; -1 for latents that never occur
+  std::vector<int64_t> counts;        ///< latents x actions co-occurrence counts, row-major
+  int64_t rows = 0;
+};
+LabelAgreement label_agreement(const torch::Tensor& latents, const torch::Tensor& actions,
+                               int64_t num_latents, int64_t num_actions);
+
+}  // namespace ilpo::methods

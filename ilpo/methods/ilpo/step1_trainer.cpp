@@ -1,0 +1,177 @@
+#include "ilpo/methods/ilpo/step1_trainer.h"
+
+#include <chrono>
+#include <numeric>
+
+#include <spdlog/spdlog.h>
+#include <torch/torch.h>
+
+#include "envs/random.h"
+
+namespace ilpo::methods {
+
+namespace {
+
+// L_min and L_exp as one autograd node: the dozen-odd elementwise nodes they would otherwise
+// make cost more than the arithmetic at CartPole sizes. Inputs: G's deltas B x Z x F, π's logits
+// B x Z, the target Δ B x F. L_exp's gradient stops at the deltas (stopgrad(G)), L_min's never
+// reaches the logits.
+struct Step1LossFunction : public torch::autograd::Function<Step1LossFunction> {
+  static torch::autograd::variable_list forward(torch::autograd::AutogradContext* ctx,
+                                                const torch::Tensor& deltas,
+                                                const torch::Tensor& logits,
+                                                const torch::Tensor& target) {
+    const double batch = static_cast<double>(deltas.size(0));
+    const torch::Tensor diff = deltas - target.unsqueeze(1);
+    const auto [best, index] = diff.square().sum(-1).min(1);
+    const torch::Tensor p = torch::softmax(logits, 1);
+    const torch::Tensor residual = torch::bmm(p.unsqueeze(1), deltas).squeeze(1) - target;
+    ctx->save_for_backward({diff, index, p, residual, deltas});
+    return {best.mean(), residual.square().sum().div_(batch)};
+  }
+
+  static torch::autograd::variable_list backward(torch::autograd::AutogradContext* ctx,
+                                                 torch::autograd::variable_list grads) {
+    const auto saved = ctx->get_saved_variables();
+    const torch::Tensor &diff = saved[0], &index = saved[1], &p = saved[2], &residual = saved[3],
+                        &deltas = saved[4];
+    const double batch = static_cast<double>(diff.size(0));
+    torch::Tensor grad_deltas, grad_logits;
+    if (grads[0].defined()) {
+      // d/dG_z of (1/B) Σ_b ||G_{b,z*} - Δ_b||², only at each row's winning latent z*.
+      const torch::Tensor weight = torch::zeros({diff.size(0), diff.size(1)}, diff.options())
+                                       .scatter_(1, index.unsqueeze(1), 2.0 / batch);
+      grad_deltas = diff * (weight * grads[0]).unsqueeze(-1);
+    }
+    if (grads[1].defined()) {
+      // d/dp_z = (2/B) <G_z, residual>, then through the softmax.
+      const torch::Tensor grad_p =
+          torch::bmm(deltas, residual.unsqueeze(2)).squeeze(2).mul_(grads[1] * (2.0 / batch));
+      grad_logits = torch::_softmax_backward_data(grad_p, p, 1, p.scalar_type());
+    }
+    return {grad_deltas, grad_logits, torch::Tensor()};
+  }
+};
+
+}  // namespace
+
+Step1Losses step1_losses(const nets::LatentModelOutput& out, const torch::Tensor& model_deltas) {
+  const auto losses = Step1LossFunction::apply(out.deltas.flatten(2), out.logits,
+                                               model_deltas.flatten(1));
+  return {losses[0], losses[1]};
+}
+
+Step1Losses step1_losses(nets::LatentModelImpl& model, const torch::Tensor& model_states,
+                         const torch::Tensor& model_deltas) {
+  return step1_losses(model.forward(model_states), model_deltas);
+}
+
+double evaluate_l_min(nets::LatentModelImpl& model, const torch::Tensor& model_states,
+                      const torch::Tensor& model_deltas, int64_t chunk) {
+  torch::NoGradGuard no_grad;
+  const int64_t n = model_states.size(0);
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  double total = 0.0;
+  for (int64_t begin = 0; begin < n; begin += chunk) {
+    const int64_t len = std::min(chunk, n - begin);
+    const torch::Tensor s = model_states.narrow(0, begin, len);
+    const torch::Tensor d = model_deltas.narrow(0, begin, len).flatten(1);
+    const torch::Tensor g = model.generator->forward(model.encoder->forward(s)).flatten(2);
+    total += (g - d.unsqueeze(1)).square().sum(-1).amin(1).sum().item<double>();
+  }
+  return total / static_cast<double>(n);
+}
+
+ModelBatch to_model_coordinates(nets::LatentModelImpl& model, const data::Transitions& raw) {
+  torch::NoGradGuard no_grad;
+  const torch::Device device = model.state_norm->mean().device();
+  const torch::Tensor s = raw.states.to(device, torch::kFloat32);
+  const torch::Tensor s2 = raw.next_states.to(device, torch::kFloat32);
+  return {model.to_model_states(s), model.to_model_deltas(s2 - s)};
+}
+
+Step1Trainer::Step1Trainer(nets::LatentModel model, Step1Options options)
+    : model_(std::move(model)), options_(options) {
+  if (options_.epochs < 0) throw InputError("step 1: epochs must be >= 0");
+  if (options_.batch_size < 1) throw InputError("step 1: batch_size must be >= 1");
+  optimizer_ = std::make_unique<common::FlatAdam>(model_->parameters(), options_.adam);
+}
+
+Step1Losses Step1Trainer::step(const torch::Tensor& model_states,
+                               const torch::Tensor& model_deltas) {
+  Step1Losses losses = step1_losses(*model_, model_states, model_deltas);
+  optimizer_->zero_grad();
+  (losses.l_min + losses.l_exp).backward();
+  optimizer_->step();
+  ++steps_;
+  return {losses.l_min.detach(), losses.l_exp.detach()};
+}
+
+Step1Summary Step1Trainer::fit(const data::Transitions& train, const data::Transitions& validation,
+                               const Step1EpochCallback& on_epoch) {
+  const int64_t n = train.size(), batch = options_.batch_size;
+  if (n < batch)
+    throw InputError("step 1: " + std::to_string(n) + " training transitions, fewer than one batch (" +
+                     std::to_string(batch) + ")");
+  if (options_.normalise) {
+    torch::NoGradGuard no_grad;
+    model_->fit_normalization(train.states, train.next_states - train.states);
+  }
+  const ModelBatch data = to_model_coordinates(*model_, train);
+  ModelBatch val;
+  if (validation.size() > 0) val = to_model_coordinates(*model_, validation);
+  const torch::Device device = data.states.device();
+
+  envs::Rng rng(options_.seed);
+  std::vector<int64_t> order(static_cast<size_t>(n));
+  std::iota(order.begin(), order.end(), int64_t{0});
+  const int64_t batches = n / batch;
+  model_->train();
+  Step1Summary summary;
+  for (int epoch = 1; epoch <= options_.epochs; ++epoch) {
+    const auto start = std::chrono::steady_clock::now();
+    for (int64_t i = n - 1; i > 0; --i)  // Fisher-Yates with the project's portable RNG
+      std::swap(order[i], order[rng.uniform_int(static_cast<int>(i + 1))]);
+    const torch::Tensor perm =
+        torch::from_blob(order.data(), {n}, torch::kInt64).to(device, /*non_blocking=*/false, /*copy=*/true);
+    torch::Tensor sum_min = torch::zeros({}, data.states.options());
+    torch::Tensor sum_exp = torch::zeros({}, data.states.options());
+    for (int64_t b = 0; b < batches; ++b) {
+      const torch::Tensor idx = perm.narrow(0, b * batch, batch);
+      const Step1Losses losses =
+          step(data.states.index_select(0, idx), data.deltas.index_select(0, idx));
+      sum_min.add_(losses.l_min);
+      sum_exp.add_(losses.l_exp);
+    }
+    Step1EpochStats stats;
+    stats.epoch = epoch;
+    stats.steps = steps_;
+    stats.l_min = sum_min.item<double>() / static_cast<double>(batches);
+    stats.l_exp = sum_exp.item<double>() / static_cast<double>(batches);
+    if (val.states.defined())
+      stats.val_l_min = evaluate_l_min(*model_, val.states, val.deltas, options_.eval_batch_size);
+    stats.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    spdlog::info("ilpo step 1: epoch {}/{} L_min {:.5f} L_exp {:.5f} val L_min {:.5f} ({:.1f} s)",
+                 epoch, options_.epochs, stats.l_min, stats.l_exp, stats.val_l_min, stats.seconds);
+    history_.push_back(stats);
+    if (on_epoch) on_epoch(stats);
+  }
+  model_->eval();
+  summary.epochs = options_.epochs;
+  summary.steps = steps_;
+  summary.batch_size = batch;
+  summary.adam = options_.adam;
+  summary.normalise = options_.normalise;
+  summary.seed = options_.seed;
+  if (!history_.empty()) {
+    summary.l_min = history_.back().l_min;
+    summary.l_exp = history_.back().l_exp;
+    summary.val_l_min = history_.back().val_l_min;
+  } else if (val.states.defined()) {
+    summary.val_l_min = evaluate_l_min(*model_, val.states, val.deltas, options_.eval_batch_size);
+  }
+  return summary;
+}
+
+}  // namespace ilpo::methods

@@ -1,0 +1,80 @@
+#pragma once
+/// ILPO step 1 (offline): trains E_p, G and π on demonstration transitions (s, s') with
+///   L_min = mean_b min_z ||Δ - G(E_p(s), z)||²                     (G and E_p)
+///   L_exp = mean_b ||Δ - Σ_z π(z|s) · stopgrad(G(E_p(s), z))||²   (π and E_p)
+/// where Δ = s' - s, all in the model's coordinates (standardised when normalising).
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "ilpo/common/adam_config.h"
+#include "ilpo/common/flat_adam.h"
+#include "ilpo/data/transitions.h"
+#include "ilpo/methods/ilpo/step1_summary.h"
+#include "ilpo/nets/latent_model.h"
+
+namespace ilpo::methods {
+
+struct Step1Options {
+  int epochs = 5;
+  int64_t batch_size = 32;
+  common::AdamConfig adam{2e-4, 0.5, 0.999, 1e-8};
+  /// Fit the model's standardisers to the training states and deltas before training.
+  bool normalise = false;
+  uint64_t seed = 0;               ///< the shuffling stream
+  int64_t eval_batch_size = 4096;  ///< rows per forward pass when evaluating (memory, not results)
+};
+
+/// The two losses of one batch (scalar tensors, attached to the graph).
+struct Step1Losses {
+  torch::Tensor l_min;
+  torch::Tensor l_exp;
+};
+
+/// L_min and L_exp for model-coordinate states B x ... and deltas B x ....
+Step1Losses step1_losses(nets::LatentModelImpl& model, const torch::Tensor& model_states,
+                         const torch::Tensor& model_deltas);
+/// Same as step1_losses but from an existing forward pass's output.
+Step1Losses step1_losses(const nets::LatentModelOutput& out, const torch::Tensor& model_deltas);
+
+/// mean_b min_z ||Δ - G||² over all rows, without gradients, `chunk` rows per forward pass.
+double evaluate_l_min(nets::LatentModelImpl& model, const torch::Tensor& model_states,
+                      const torch::Tensor& model_deltas, int64_t chunk = 4096);
+
+/// Model-coordinate (states, deltas) of raw transitions, on the model's device.
+struct ModelBatch {
+  torch::Tensor states;
+  torch::Tensor deltas;
+};
+ModelBatch to_model_coordinates(nets::LatentModelImpl& model, const data::Transitions& raw);
+
+/// Owns the optimiser of one model: build the trainer after the model is on its device and has
+/// its weights (see common::FlatAdam).
+class Step1Trainer {
+ public:
+  Step1Trainer(nets::LatentModel model, Step1Options options);
+
+  /// Fits the standardisers (when normalising), then trains options.epochs epochs, reshuffling
+  /// every epoch and dropping the last partial batch. `validation` may be empty. Throws
+  /// ilpo::InputError when `train` has fewer rows than one batch.
+  Step1Summary fit(const data::Transitions& train, const data::Transitions& validation,
+                   const Step1EpochCallback& on_epoch = {});
+
+  /// One gradient step of L_min + L_exp on a model-coordinate batch; returns its losses, detached.
+  Step1Losses step(const torch::Tensor& model_states, const torch::Tensor& model_deltas);
+
+  const std::vector<Step1EpochStats>& history() const { return history_; }
+  nets::LatentModel model() const { return model_; }
+
+ private:
+  nets::LatentModel model_;
+  Step1Options options_;
+  std::unique_ptr<common::FlatAdam> optimizer_;
+  std::vector<Step1EpochStats> history_;
+  int64_t steps_ = 0;
+};
+
+}  // namespace ilpo::methods

@@ -1,0 +1,38 @@
+#include "ilpo/nets/action_remap.h"
+
+#include <torch/torch.h>
+
+namespace ilpo::nets {
+
+EncoderOptions ActionRemapOptions::encoder_options() const {
+  EncoderOptions o;
+  o.kind = kind;
+  o.input_shape = observation_shape;
+  o.hidden = encoder_hidden;
+  o.embedding = embedding;
+  o.leak = leak;
+  return o;
+}
+
+ActionRemapImpl::ActionRemapImpl(const ActionRemapOptions& options) : options_(options) {
+  if (options.latents < 1 || options.num_actions < 1)
+    throw InputError("action remap: latents and num_actions must be at least 1");
+  encoder = register_module("encoder", make_encoder(options.encoder_options()));
+  fc_latent = register_module("fc_latent", torch::nn::Linear(options.latents, options.latent_embedding));
+  fc1 = register_module("fc1", torch::nn::Linear(options.embedding + options.latent_embedding,
+                                                 options.hidden1));
+  fc2 = register_module("fc2", torch::nn::Linear(options.hidden1, options.hidden2));
+  fc_out = register_module("fc_out", torch::nn::Linear(options.hidden2, options.num_actions));
+}
+
+torch::Tensor ActionRemapImpl::forward(const torch::Tensor& model_states,
+                                       const torch::Tensor& latents) {
+  const double leak = options_.leak;
+  // fc_latent(one_hot(z)) is row z of its transposed weight plus the bias.
+  const torch::Tensor latent = fc_latent->weight.t().index_select(0, latents) + fc_latent->bias;
+  const torch::Tensor joint =
+      torch::leaky_relu(torch::cat({encoder->forward(model_states), latent}, 1), leak);
+  return fc_out(fc2(torch::leaky_relu(fc1(joint), leak)));
+}
+
+}  // namespace ilpo::nets

@@ -1,0 +1,37 @@
+#pragma once
+/// The state embedding E(s) (E_p in step 1, E_a in step 2's action remapping), behind an
+/// interface that the MLP and the (later) convolutional variants implement.
+
+#include <cstdint>
+#include <vector>
+
+#include <torch/nn/module.h>
+#include <torch/nn/pimpl.h>
+
+#include "ilpo/nets/net_kind.h"
+
+namespace ilpo::nets {
+
+/// Options shared by every encoder variant; each variant documents which fields it reads.
+struct EncoderOptions {
+  NetKind kind = NetKind::Mlp;
+  std::vector<int64_t> input_shape;  ///< {D} for vectors, {C, H, W} for images
+  int64_t hidden = 128;              ///< MLP: width of the first layer
+  int64_t embedding = 256;           ///< size of the embedding (the last layer, no activation)
+  double leak = 0.2;                 ///< negative slope of the leaky ReLUs
+};
+
+/// E(s): observations B x input_shape -> embeddings B x embedding_size(). The output is the raw
+/// last layer; users apply the leaky ReLU themselves, as the paper's heads do.
+class EncoderImpl : public torch::nn::Module {
+ public:
+  virtual torch::Tensor forward(const torch::Tensor& observations) = 0;
+  virtual int64_t embedding_size() const = 0;
+};
+TORCH_MODULE(Encoder);
+
+/// The encoder variant `options.kind` selects. Throws ilpo::InputError for a variant that is not
+/// implemented (conv, for now) or for an input shape it cannot read.
+Encoder make_encoder(const EncoderOptions& options);
+
+}  // namespace ilpo::nets

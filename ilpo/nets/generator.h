@@ -1,0 +1,43 @@
+#pragma once
+/// The generator G(E(s), z) of step 1, behind an interface that the MLP and the (later)
+/// deconvolutional variants implement. It predicts the change Δ = s' - s for every latent action
+/// at once.
+
+#include <cstdint>
+#include <vector>
+
+#include <torch/nn/module.h>
+#include <torch/nn/pimpl.h>
+
+#include "ilpo/nets/net_kind.h"
+
+namespace ilpo::nets {
+
+/// Options shared by every generator variant; each variant documents which fields it reads.
+struct GeneratorOptions {
+  NetKind kind = NetKind::Mlp;
+  int64_t embedding = 256;            ///< size of the state embedding E(s) it reads
+  int64_t latents = 2;                ///< |Z|
+  int64_t latent_embedding = 256;     ///< width of the one-hot latent's FC layer
+  int64_t hidden = 128;               ///< MLP: width of the decoder's hidden layer
+  std::vector<int64_t> output_shape;  ///< shape of one Δ: {D} for vectors
+  double leak = 0.2;
+  /// MLP: compute the first decoder layer as W_e·lrelu(E) + W_z·lrelu(latent) broadcast over
+  /// B x Z instead of materialising the B x Z x (E + latent) concatenation. Same parameters and
+  /// the same function; only the speed differs.
+  bool split_first_layer = true;
+};
+
+/// G: embeddings B x embedding -> predicted deltas B x Z x output_shape, latent z in row z.
+class GeneratorImpl : public torch::nn::Module {
+ public:
+  virtual torch::Tensor forward(const torch::Tensor& embedding) = 0;
+  virtual int64_t num_latents() const = 0;
+};
+TORCH_MODULE(Generator);
+
+/// The generator variant `options.kind` selects. Throws ilpo::InputError for a variant that is
+/// not implemented (conv, for now) or for an output shape it cannot produce.
+Generator make_generator(const GeneratorOptions& options);
+
+}  // namespace ilpo::nets

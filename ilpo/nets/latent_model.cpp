@@ -1,0 +1,86 @@
+#include "ilpo/nets/latent_model.h"
+
+#include <torch/torch.h>
+
+namespace ilpo::nets {
+
+int64_t LatentModelOptions::observation_size() const {
+  int64_t size = 1;
+  for (int64_t d : observation_shape) size *= d;
+  return size;
+}
+
+EncoderOptions LatentModelOptions::encoder_options() const {
+  EncoderOptions o;
+  o.kind = kind;
+  o.input_shape = observation_shape;
+  o.hidden = encoder_hidden;
+  o.embedding = embedding;
+  o.leak = leak;
+  return o;
+}
+
+GeneratorOptions LatentModelOptions::generator_options() const {
+  GeneratorOptions o;
+  o.kind = kind;
+  o.embedding = embedding;
+  o.latents = latents;
+  o.latent_embedding = latent_embedding;
+  o.hidden = decoder_hidden;
+  o.output_shape = observation_shape;
+  o.leak = leak;
+  o.split_first_layer = split_first_layer;
+  return o;
+}
+
+LatentPolicyHeadOptions LatentModelOptions::policy_options() const {
+  LatentPolicyHeadOptions o;
+  o.embedding = embedding;
+  o.latents = latents;
+  o.leak = leak;
+  return o;
+}
+
+LatentModelImpl::LatentModelImpl(const LatentModelOptions& options) : options_(options) {
+  if (options.observation_shape.empty()) throw InputError("latent model: empty observation_shape");
+  encoder = register_module("encoder", make_encoder(options.encoder_options()));
+  generator = register_module("generator", make_generator(options.generator_options()));
+  policy = register_module("policy", LatentPolicyHead(options.policy_options()));
+  StandardizerOptions norm;
+  norm.size = options.observation_size();
+  state_norm = register_module("state_norm", Standardizer(norm));
+  delta_norm = register_module("delta_norm", Standardizer(norm));
+}
+
+LatentModelOutput LatentModelImpl::forward(const torch::Tensor& model_states) {
+  LatentModelOutput out;
+  out.embedding = encoder->forward(model_states);
+  out.deltas = generator->forward(out.embedding);
+  out.logits = policy(out.embedding);
+  return out;
+}
+
+torch::Tensor LatentModelImpl::policy_logits(const torch::Tensor& model_states) {
+  return policy(encoder->forward(model_states));
+}
+
+torch::Tensor LatentModelImpl::predicted_next_states(const torch::Tensor& raw_states,
+                                                     const torch::Tensor& model_deltas) {
+  return raw_states.unsqueeze(1) + delta_norm->inverse(model_deltas);
+}
+
+void LatentModelImpl::fit_normalization(const torch::Tensor& raw_states,
+                                        const torch::Tensor& raw_deltas) {
+  state_norm->fit(raw_states);
+  delta_norm->fit(raw_deltas);
+}
+
+bool LatentModelImpl::normalizes() const {
+  torch::NoGradGuard no_grad;
+  const auto identity = [](const Standardizer& s) {
+    return s->mean().eq(0).all().item<bool>() && s->std().eq(1).all().item<bool>();
+  };
+  return !(identity(state_norm) && identity(delta_norm));
+}
+
+}  // namespace ilpo::nets

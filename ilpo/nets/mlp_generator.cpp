@@ -1,0 +1,49 @@
+#include "ilpo/nets/mlp_generator.h"
+
+#include <cmath>
+
+#include <torch/torch.h>
+
+namespace ilpo::nets {
+
+MlpGeneratorImpl::MlpGeneratorImpl(const GeneratorOptions& options) : options_(options) {
+  if (options.output_shape.size() != 1 || options.output_shape[0] < 1)
+    throw InputError("mlp generator: output_shape must be {D} with D >= 1");
+  if (options.latents < 1) throw InputError("mlp generator: latents must be at least 1");
+  fc_latent = register_module("fc_latent", torch::nn::Linear(options.latents, options.latent_embedding));
+  fc_hidden_state =
+      register_module("fc_hidden_state", torch::nn::Linear(options.embedding, options.hidden));
+  fc_hidden_latent = register_module(
+      "fc_hidden_latent",
+      torch::nn::Linear(torch::nn::LinearOptions(options.latent_embedding, options.hidden).bias(false)));
+  // Initialise both blocks as one Linear over the concatenation would be (bound 1/sqrt(fan_in)).
+  const double bound = 1.0 / std::sqrt(static_cast<double>(options.embedding + options.latent_embedding));
+  torch::NoGradGuard no_grad;
+  fc_hidden_state->weight.uniform_(-bound, bound);
+  fc_hidden_state->bias.uniform_(-bound, bound);
+  fc_hidden_latent->weight.uniform_(-bound, bound);
+  fc_out = register_module("fc_out", torch::nn::Linear(options.hidden, options.output_shape[0]));
+}
+
+torch::Tensor MlpGeneratorImpl::forward(const torch::Tensor& embedding) {
+  const double leak = options_.leak;
+  const int64_t batch = embedding.size(0), z = options_.latents, e = options_.embedding;
+  // fc_latent applied to eye(Z) is its weight's transpose plus the bias: Z x latent_embedding.
+  const torch::Tensor latent = torch::leaky_relu(fc_latent->weight.t() + fc_latent->bias, leak);
+  const torch::Tensor state = torch::leaky_relu(embedding, leak);
+  torch::Tensor hidden;
+  if (options_.split_first_layer) {
+    // W [s; l] + b = (W_s s + b) + W_l l: B x H and Z x H, summed by broadcasting to B x Z x H.
+    hidden = fc_hidden_state(state).unsqueeze(1) + fc_hidden_latent(latent).unsqueeze(0);
+  } else {
+    const torch::Tensor both =
+        torch::cat({state.unsqueeze(1).expand({batch, z, e}),
+                    latent.unsqueeze(0).expand({batch, z, options_.latent_embedding})},
+                   -1);
+    hidden = torch::linear(both, torch::cat({fc_hidden_state->weight, fc_hidden_latent->weight}, 1),
+                           fc_hidden_state->bias);
+  }
+  return fc_out(torch::leaky_relu(hidden, leak));
+}
+
+}  // namespace ilpo::nets

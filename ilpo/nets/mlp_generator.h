@@ -1,0 +1,32 @@
+#pragma once
+/// The fully connected generator of the paper's appendix: one-hot z -> FC(latent_embedding),
+/// concatenated with E(s), lrelu, FC(hidden) -> lrelu -> FC(D). All |Z| latents in one pass.
+
+#include <torch/nn/modules/linear.h>
+
+#include "ilpo/nets/generator.h"
+
+namespace ilpo::nets {
+
+/// Reads embedding, latents, latent_embedding, hidden, output_shape (must be {D}), leak and
+/// split_first_layer.
+class MlpGeneratorImpl : public GeneratorImpl {
+ public:
+  explicit MlpGeneratorImpl(const GeneratorOptions& options);
+  /// B x embedding -> B x Z x D.
+  torch::Tensor forward(const torch::Tensor& embedding) override;
+  int64_t num_latents() const override { return options_.latents; }
+  const GeneratorOptions& options() const { return options_; }
+
+ private:
+  GeneratorOptions options_;
+  torch::nn::Linear fc_latent{nullptr};  ///< one-hot z (Z) -> latent_embedding
+  /// The decoder's first layer FC([E(s), latent embedding]) -> hidden, stored as its two column
+  /// blocks: the part acting on E(s) (with the bias) and the part acting on the latent.
+  torch::nn::Linear fc_hidden_state{nullptr};
+  torch::nn::Linear fc_hidden_latent{nullptr};
+  torch::nn::Linear fc_out{nullptr};  ///< hidden -> D
+};
+TORCH_MODULE(MlpGenerator);
+
+}  // namespace ilpo::nets

@@ -1,0 +1,120 @@
+// Step-1 and step-2 checkpoints: round trips give identical outputs; bad files fail clearly.
+#include <filesystem>
+#include <fstream>
+
+#include <catch2/catch.hpp>
+#include <torch/torch.h>
+
+#include "envs/input_error.h"
+#include "ilpo/checkpoint/ilpo_checkpoint.h"
+
+using namespace ilpo;
+
+namespace {
+
+struct TempDir {
+  std::filesystem::path path;
+  TempDir() {
+    path = std::filesystem::temp_directory_path() /
+           ("ilpo_ckpt_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter()++));
+    std::filesystem::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+  static int& counter() {
+    static int c = 0;
+    return c;
+  }
+};
+
+nets::LatentModel trained_looking_model() {
+  torch::manual_seed(3);
+  nets::LatentModelOptions o;
+  o.observation_shape = {4};
+  o.latents = 3;
+  o.decoder_hidden = 64;  // a non-default size must come back from the file
+  nets::LatentModel model(o);
+  model->fit_normalization(torch::randn({50, 4}) * 3 + 1, torch::randn({50, 4}) * 0.1);
+  return model;
+}
+
+}  // namespace
+
+TEST_CASE("a step-1 checkpoint restores identical outputs and its summary", "[ilpo][checkpoint]") {
+  TempDir dir;
+  nets::LatentModel model = trained_looking_model();
+  methods::Step1Summary summary;
+  summary.epochs = 7;
+  summary.steps = 1234;
+  summary.batch_size = 32;
+  summary.adam = {2e-4, 0.5, 0.999, 1e-8};
+  summary.normalise = true;
+  summary.seed = 0xfedcba9876543210ULL;  // above INT64_MAX: stored as its bit pattern
+  summary.l_min = 0.25;
+  summary.l_exp = 0.5;
+  const std::string path = (dir.path / "sub" / "step1.pt").string();
+  checkpoint::save_step1(path, model, summary);
+  CHECK(std::filesystem::is_regular_file(path));
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path / "sub"))
+    CHECK(entry.path().filename() == "step1.pt");  // no temporary left behind
+
+  checkpoint::Step1Checkpoint loaded = checkpoint::load_step1(path);
+  CHECK(loaded.model->options().latents == 3);
+  CHECK(loaded.model->options().decoder_hidden == 64);
+  CHECK(loaded.model->normalizes());
+  CHECK(loaded.summary.epochs == 7);
+  CHECK(loaded.summary.steps == 1234);
+  CHECK(loaded.summary.seed == 0xfedcba9876543210ULL);
+  CHECK(loaded.summary.normalise);
+  CHECK(loaded.summary.adam.beta1 == 0.5);
+  CHECK(loaded.summary.l_exp == 0.5);
+  CHECK(std::isnan(loaded.summary.val_l_min));
+
+  torch::NoGradGuard no_grad;
+  const torch::Tensor raw = torch::randn({9, 4});
+  model->eval();
+  const auto a = model->forward(model->to_model_states(raw));
+  const auto b = loaded.model->forward(loaded.model->to_model_states(raw));
+  CHECK(torch::equal(a.deltas, b.deltas));
+  CHECK(torch::equal(a.logits, b.logits));
+  CHECK(torch::equal(model->delta_norm->std(), loaded.model->delta_norm->std()));
+}
+
+TEST_CASE("a step-2 checkpoint restores both networks", "[ilpo][checkpoint]") {
+  TempDir dir;
+  nets::LatentModel model = trained_looking_model();
+  nets::ActionRemapOptions ro;
+  ro.observation_shape = {4};
+  ro.latents = 3;
+  ro.num_actions = 5;
+  nets::ActionRemap remap(ro);
+  const std::string path = (dir.path / "step2.pt").string();
+  checkpoint::save_step2(path, model, methods::Step1Summary{}, remap, 42);
+  checkpoint::Step2Checkpoint loaded = checkpoint::load_step2(path);
+  CHECK(loaded.remap_updates == 42);
+  CHECK(loaded.remap->options().num_actions == 5);
+  torch::NoGradGuard no_grad;
+  const torch::Tensor s = torch::randn({6, 4});
+  const torch::Tensor z = torch::tensor({0, 1, 2, 2, 1, 0}, torch::kInt64);
+  CHECK(torch::equal(remap->forward(s, z), loaded.remap->forward(s, z)));
+  CHECK(torch::equal(model->policy_logits(s), loaded.model->policy_logits(s)));
+  // A step-2 file is not a step-1 file.
+  CHECK_THROWS_AS(checkpoint::load_step1(path), InputError);
+}
+
+TEST_CASE("bad checkpoint files are rejected with the path in the message", "[ilpo][checkpoint]") {
+  TempDir dir;
+  const std::string missing = (dir.path / "nope.pt").string();
+  CHECK_THROWS_WITH(checkpoint::load_step1(missing), Catch::Contains("nope.pt"));
+  const std::string junk = (dir.path / "junk.pt").string();
+  std::ofstream(junk) << "not a checkpoint";
+  CHECK_THROWS_AS(checkpoint::load_step1(junk), InputError);
+  // A truncated file.
+  const std::string good = (dir.path / "good.pt").string();
+  checkpoint::save_step1(good, trained_looking_model(), methods::Step1Summary{});
+  const auto size = std::filesystem::file_size(good);
+  std::filesystem::resize_file(good, size / 2);
+  CHECK_THROWS_AS(checkpoint::load_step1(good), InputError);
+}

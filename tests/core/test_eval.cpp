@@ -1,0 +1,87 @@
+// Batched greedy evaluation: one VectorEnv copy per episode, each counted once.
+#include <cmath>
+
+#include <catch2/catch.hpp>
+
+#include "envs/input_error.h"
+#include "envs/registry.h"
+#include "ilpo/eval/greedy_eval.h"
+
+using namespace ilpo;
+
+namespace {
+
+int controller(const float* v) { return 3.0f * v[2] + v[3] > 0.0f ? 1 : 0; }
+
+// A method that plays a fixed rule on every copy and counts its calls.
+class RuleMethod : public methods::Method {
+ public:
+  explicit RuleMethod(bool good) : good_(good) {}
+  std::string name() const override { return "rule"; }
+  bool learns_online() const override { return false; }
+  int act_online(const envs::Env&, const envs::Observation&) override { return 0; }
+  void observe_online(const methods::OnlineTransition&) override {}
+  void act_greedy(envs::VectorEnv& envs, std::vector<int>& actions) override {
+    ++calls;
+    actions.resize(static_cast<size_t>(envs.size()));
+    const auto& obs = envs.observations().values;
+    for (int i = 0; i < envs.size(); ++i)
+      actions[static_cast<size_t>(i)] = good_ ? controller(obs.data() + 4 * i) : i % 2;
+  }
+  int calls = 0;
+
+ private:
+  bool good_;
+};
+
+double single_episode_return(uint64_t seed, bool good, int copy, int& length) {
+  auto env = envs::make_env("CartPole-v1");
+  envs::Observation obs = env->reset(seed);
+  double total = 0.0;
+  for (length = 1;; ++length) {
+    const auto r = env->step(good ? controller(obs.values.data()) : copy % 2);
+    total += r.reward;
+    if (r.terminated || r.truncated) return total;
+    obs = r.observation;
+  }
+}
+
+}  // namespace
+
+TEST_CASE("greedy evaluation runs each copy for exactly one seeded episode", "[eval]") {
+  for (bool good : {false, true}) {
+    RuleMethod method(good);
+    eval::GreedyEvalOptions o;
+    o.episodes = 6;
+    o.seed = 100;
+    const auto result = eval::evaluate_greedy(method, [] { return envs::make_env("CartPole-v1"); }, o);
+    REQUIRE(result.episodes == 6);
+    REQUIRE(result.returns.size() == 6);
+    int longest = 0;
+    double sum = 0.0;
+    for (int i = 0; i < 6; ++i) {
+      int length = 0;
+      const double expected = single_episode_return(100 + static_cast<uint64_t>(i), good, i, length);
+      INFO("copy " << i << (good ? " (controller)" : " (fixed action)"));
+      CHECK(result.returns[static_cast<size_t>(i)] == expected);
+      CHECK(result.lengths[static_cast<size_t>(i)] == length);
+      longest = std::max(longest, length);
+      sum += expected;
+    }
+    CHECK(method.calls == longest);  // one batched call per step until the last copy ends
+    CHECK(result.mean == Approx(sum / 6));
+    if (good) CHECK(result.mean > 200.0);
+  }
+}
+
+TEST_CASE("evaluation statistics and argument checks", "[eval]") {
+  const auto r = eval::summarize_returns({1.0, 3.0, 5.0, 7.0}, {1, 1, 1, 1});
+  CHECK(r.mean == Approx(4.0));
+  CHECK(r.std == Approx(std::sqrt(5.0)));  // population std
+  CHECK(r.episodes == 4);
+  RuleMethod method(true);
+  eval::GreedyEvalOptions o;
+  o.episodes = 0;
+  CHECK_THROWS_AS(eval::evaluate_greedy(method, [] { return envs::make_env("CartPole-v1"); }, o),
+                  InputError);
+}

@@ -1,0 +1,158 @@
+// IlpoMethod through the Method interface: options, exploration, checkpoints, metrics.
+#include <filesystem>
+
+#include <catch2/catch.hpp>
+#include <torch/torch.h>
+
+#include "core_test_utils.h"
+#include "envs/input_error.h"
+#include "envs/registry.h"
+#include "ilpo/methods/ilpo/ilpo_method.h"
+
+using namespace ilpo;
+
+namespace {
+
+envs::EnvSpec cartpole_spec() { return envs::make_env("CartPole-v1")->spec(); }
+
+data::TransitionSplit small_split() {
+  static const data::TransitionSplit split{test::cartpole_demos(640, 0.25, 1),
+                                           test::cartpole_demos(200, 0.25, 2)};
+  return split;
+}
+
+methods::IlpoOptions quick_options() {
+  methods::IlpoOptions o;
+  o.step1_epochs = 1;
+  o.seed = 3;
+  return o;
+}
+
+double metric(const std::vector<methods::Metric>& m, const std::string& name) {
+  for (const auto& x : m)
+    if (x.name == name) return x.value;
+  FAIL("no metric " << name);
+  return 0.0;
+}
+
+}  // namespace
+
+TEST_CASE("IlpoMethod rejects bad options and unreadable observation spaces", "[ilpo][method]") {
+  auto with = [](auto change) {
+    methods::IlpoOptions o;
+    change(o);
+    return o;
+  };
+  const auto spec = cartpole_spec();
+  CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.epsilon = 1.5; }), spec, {}), InputError);
+  CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.threads = 0; }), spec, {}), InputError);
+  CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.step2_adam.lr = 0; }), spec, {}), InputError);
+  CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.device = "tpu"; }), spec, {}), InputError);
+  CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.latent_actions = -1; }), spec, {}), InputError);
+  auto image = spec;
+  image.observation_space.dtype = envs::ObsDtype::UInt8;
+  image.observation_space.shape = {64, 64, 3};
+  CHECK_THROWS_AS(methods::IlpoMethod(methods::IlpoOptions{}, image, {}), InputError);
+  CHECK(methods::parse_label_distance("embedding") == methods::LabelDistance::Embedding);
+  CHECK_THROWS_AS(methods::parse_label_distance("cosine"), InputError);
+}
+
+TEST_CASE("IlpoMethod acts only after train_offline, and explores with probability epsilon",
+          "[ilpo][method]") {
+  auto env = envs::make_env("CartPole-v1");
+  const envs::Observation obs = env->reset(0);
+  methods::IlpoOptions o = quick_options();
+  o.latent_actions = 3;  // |Z| need not equal |A|
+  o.epsilon = 0.0;
+  methods::IlpoMethod greedy(o, env->spec(), small_split());
+  CHECK(greedy.num_latents() == 3);
+  CHECK_THROWS_AS(greedy.act_online(*env, obs), std::logic_error);
+  greedy.train_offline();
+  CHECK(greedy.step1_history().size() == 1);
+
+  // epsilon 0: act_online is the greedy policy act_greedy computes for a batch.
+  envs::VectorEnv vec([] { return envs::make_env("CartPole-v1"); }, envs::VectorEnvOptions{8, 1});
+  vec.reset(50);
+  std::vector<int> batch;
+  greedy.act_greedy(vec, batch);
+  REQUIRE(batch.size() == 8);
+  for (int i = 0; i < 8; ++i) {
+    envs::Observation one;
+    one.values.assign(vec.observations().values.begin() + 4 * i, vec.observations().values.begin() + 4 * (i + 1));
+    CHECK(greedy.act_online(*env, one) == batch[static_cast<size_t>(i)]);
+  }
+
+  o.epsilon = 1.0;
+  methods::IlpoMethod random(o, env->spec(), small_split());
+  random.train_offline();
+  int ones = 0;
+  for (int t = 0; t < 400; ++t) ones += random.act_online(*env, obs);
+  CHECK(ones > 150);
+  CHECK(ones < 250);
+  CHECK(metric(random.metrics(), "step2_explore_fraction") == 1.0);
+}
+
+TEST_CASE("IlpoMethod labels, stores and learns from online transitions", "[ilpo][method]") {
+  auto env = envs::make_env("CartPole-v1");
+  methods::IlpoMethod m(quick_options(), env->spec(), small_split());
+  m.train_offline();
+  const auto before = m.metrics();
+  CHECK(metric(before, "step1_epochs") == 1);
+  CHECK(metric(before, "step1_l_min") > 0.0);
+  CHECK(metric(before, "step2_buffer") == 0);
+  const double agreement = metric(before, "step1_val_label_agreement");
+  CHECK(agreement >= 0.5);  // best map of 2 latents to 2 actions is never below half
+  CHECK(agreement <= 1.0);
+
+  envs::Observation obs = env->reset(7);
+  envs::StepResult result;
+  for (int t = 0; t < 40; ++t) {
+    const int a = m.act_online(*env, obs);
+    env->step(a, result);
+    m.observe_online({obs, a, result});
+    obs = (result.terminated || result.truncated) ? env->reset() : result.observation;
+  }
+  const auto after = m.metrics();
+  CHECK(metric(after, "step2_buffer") == 40);
+  CHECK(metric(after, "step2_updates") == 40 - 32 + 1);
+  CHECK(std::isfinite(metric(after, "step2_loss")));
+  CHECK(metric(after, "step2_remap_accuracy") >= 0.0);
+}
+
+TEST_CASE("a saved step 1 is reused by another run and must fit its options", "[ilpo][method][checkpoint]") {
+  const auto spec = cartpole_spec();
+  const auto dir = std::filesystem::temp_directory_path() / ("ilpo_method_test_" + std::to_string(::getpid()));
+  const std::string path = (dir / "step1.pt").string();
+  methods::IlpoOptions o = quick_options();
+  o.normalise = true;
+  methods::IlpoMethod first(o, spec, small_split());
+  first.train_offline();
+  first.save_step1(path);
+
+  o.step1_checkpoint = path;
+  o.seed = 99;  // a different step-2 seed reuses the same step 1
+  methods::IlpoMethod second(o, spec, small_split());
+  second.train_offline();
+  CHECK(second.step1_history().empty());  // loaded, not trained
+  CHECK(second.step1_summary().epochs == 1);
+  CHECK(second.step1_summary().l_min == first.step1_summary().l_min);
+  {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor s = torch::randn({5, 4});
+    CHECK(torch::equal(first.latent_model()->policy_logits(s), second.latent_model()->policy_logits(s)));
+  }
+  const std::string step2 = (dir / "step2.pt").string();
+  second.save_step2(step2);
+  CHECK(std::filesystem::is_regular_file(step2));
+
+  methods::IlpoOptions wrong_z = o;
+  wrong_z.latent_actions = 3;
+  methods::IlpoMethod bad_z(wrong_z, spec, small_split());
+  CHECK_THROWS_AS(bad_z.train_offline(), InputError);
+  methods::IlpoOptions wrong_norm = o;
+  wrong_norm.normalise = false;
+  methods::IlpoMethod bad_norm(wrong_norm, spec, small_split());
+  CHECK_THROWS_AS(bad_norm.train_offline(), InputError);
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
+}

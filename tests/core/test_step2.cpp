@@ -1,0 +1,115 @@
+// ILPO step 2: closest-latent labels, their diagnostic agreement, and the remapping learner.
+#include <catch2/catch.hpp>
+#include <torch/torch.h>
+
+#include "ilpo/common/seeding.h"
+#include "ilpo/methods/ilpo/latent_labeling.h"
+#include "ilpo/methods/ilpo/remap_learner.h"
+
+using namespace ilpo;
+
+namespace {
+
+// A latent model whose generator predicts Δ = +1 for latent 0 and Δ = -1 for latent 1 on a 1-D
+// state, whatever the state: every weight zero except the output bias, which the latent picks
+// through fc_hidden_latent.
+nets::LatentModel two_move_model() {
+  nets::LatentModelOptions o;
+  o.observation_shape = {1};
+  o.latents = 2;
+  nets::LatentModel model(o);
+  torch::NoGradGuard no_grad;
+  for (auto& p : model->parameters()) p.zero_();
+  auto params = model->named_parameters();
+  // latent embedding = lrelu(W_latent^T + b): latent 0 -> unit 0 = 1, latent 1 -> unit 1 = 1.
+  params["generator.fc_latent.weight"][0][0] = 1.0f;
+  params["generator.fc_latent.weight"][1][1] = 1.0f;
+  // hidden unit 0 copies latent unit 0, hidden unit 1 copies latent unit 1.
+  params["generator.fc_hidden_latent.weight"][0][0] = 1.0f;
+  params["generator.fc_hidden_latent.weight"][1][1] = 1.0f;
+  // output = hidden0 - hidden1.
+  params["generator.fc_out.weight"][0][0] = 1.0f;
+  params["generator.fc_out.weight"][0][1] = -1.0f;
+  return model;
+}
+
+}  // namespace
+
+TEST_CASE("the closest latent is the one whose predicted next state is nearest", "[ilpo][step2]") {
+  nets::LatentModel model = two_move_model();
+  const torch::Tensor s = torch::tensor({0.0f, 3.0f, -2.0f, 5.0f}).view({4, 1});
+  const torch::Tensor s2 = torch::tensor({0.9f, 2.2f, -1.5f, 5.1f}).view({4, 1});
+  {
+    torch::NoGradGuard no_grad;
+    const auto deltas = model->forward(s).deltas;
+    REQUIRE((deltas.select(1, 0) - 1.0).abs().max().item<double>() < 1e-6);
+    REQUIRE((deltas.select(1, 1) + 1.0).abs().max().item<double>() < 1e-6);
+  }
+  const torch::Tensor z = methods::closest_latents(*model, s, s2, methods::LabelDistance::State);
+  CHECK(z.dtype() == torch::kInt64);
+  CHECK(z.equal(torch::tensor({0, 1, 0, 0}, torch::kInt64)));
+  // The embedding distance runs and returns one label per row in range.
+  const torch::Tensor ze = methods::closest_latents(*model, s, s2, methods::LabelDistance::Embedding);
+  CHECK(ze.sizes() == torch::IntArrayRef({4}));
+  CHECK(ze.ge(0).all().item<bool>());
+  CHECK(ze.lt(2).all().item<bool>());
+}
+
+TEST_CASE("label agreement uses the best latent-to-action map", "[ilpo][step2]") {
+  // latent 0 mostly action 2, latent 1 always action 0, latent 2 unused.
+  const torch::Tensor z = torch::tensor({0, 0, 0, 1, 1, 0}, torch::kInt64);
+  const torch::Tensor a = torch::tensor({2, 2, 1, 0, 0, 2}, torch::kInt64);
+  const auto r = methods::label_agreement(z, a, 3, 3);
+  CHECK(r.rows == 6);
+  CHECK(r.agreement == Approx(5.0 / 6.0));
+  CHECK(r.latent_to_action == std::vector<int64_t>{2, 0, -1});
+  CHECK(r.counts[0 * 3 + 2] == 3);
+  CHECK(methods::label_agreement(torch::empty({0}, torch::kInt64), torch::empty({0}, torch::kInt64), 2, 2)
+            .agreement == 0.0);
+}
+
+TEST_CASE("the remapping learner recovers a permuted latent-to-action map", "[ilpo][step2][learning]") {
+  common::set_torch_threads(1);
+  torch::manual_seed(5);
+  const std::vector<int64_t> perm{2, 0, 3, 1};
+  nets::ActionRemapOptions ro;
+  ro.observation_shape = {4};
+  ro.latents = 4;
+  ro.num_actions = 4;
+  nets::ActionRemap remap(ro);
+  methods::RemapLearnerOptions lo;
+  lo.seed = 6;
+  methods::RemapLearner learner(remap, lo);
+  envs::Rng rng(7);
+  std::optional<double> first_loss, last_loss;
+  for (int t = 0; t < 400; ++t) {
+    const int64_t z = rng.uniform_int(4);
+    learner.add(torch::randn({4}), z, perm[static_cast<size_t>(z)]);
+    const auto loss = learner.update();
+    CHECK(loss.has_value() == (t + 1 >= lo.batch_size));
+    if (loss && !first_loss) first_loss = loss;
+    if (loss) last_loss = loss;
+  }
+  CHECK(learner.size() == 400);
+  CHECK(learner.updates() == 400 - lo.batch_size + 1);
+  CHECK(*last_loss < 0.2 * *first_loss);
+  torch::NoGradGuard no_grad;
+  const torch::Tensor s = torch::randn({200, 4});
+  const torch::Tensor z = torch::randint(0, 4, {200}, torch::kInt64);
+  const torch::Tensor expected = torch::tensor(perm, torch::kInt64).index_select(0, z);
+  const double accuracy = remap->forward(s, z).argmax(1).eq(expected).to(torch::kFloat64).mean().item<double>();
+  CHECK(accuracy > 0.97);
+}
+
+TEST_CASE("the remapping buffer keeps what it was given", "[ilpo][step2]") {
+  nets::ActionRemapOptions ro;
+  ro.observation_shape = {2};
+  methods::RemapLearner learner(nets::ActionRemap(ro), methods::RemapLearnerOptions{});
+  learner.add(torch::tensor({1.0f, 2.0f}), 1, 0);
+  learner.add(torch::tensor({3.0f, 4.0f}).view({1, 2}), 0, 1);
+  CHECK_FALSE(learner.update().has_value());
+  CHECK(learner.states().equal(torch::tensor({1.0f, 2.0f, 3.0f, 4.0f}).view({2, 2})));
+  CHECK(learner.latents().equal(torch::tensor({1, 0}, torch::kInt64)));
+  CHECK(learner.actions().equal(torch::tensor({0, 1}, torch::kInt64)));
+  CHECK_THROWS(learner.add(torch::zeros({3}), 0, 0));
+}
