@@ -27,8 +27,8 @@ enum class ActionSet {
 struct CoinRunOptions {
   DistributionMode mode = DistributionMode::Easy;
   int start_level = 0;
-  int num_levels = 0;     ///< 0: unlimited levels
-  int resolution = 128;   ///< 64 or 128
+  int num_levels = 0;    ///< 0: unlimited levels
+  int resolution = 128;  ///< 64 or 128
   bool paint_velocity = true;
   ActionSet action_set = ActionSet::Paper;
   int max_episode_steps = 1000;

@@ -185,8 +185,12 @@ void add_object(Level& level, int x, int y, uint8_t bit, std::vector<Cell>& list
 
 }  // namespace
 
-void Level::add_crate(int x, int y) { add_object(*this, x, y, kCrateBit, crates); }
-void Level::add_saw(int x, int y) { add_object(*this, x, y, kSawBit, saws); }
+void Level::add_crate(int x, int y) {
+  add_object(*this, x, y, kCrateBit, crates);
+}
+void Level::add_saw(int x, int y) {
+  add_object(*this, x, y, kSawBit, saws);
+}
 void Level::add_enemy(float x, float y, float vx) {
   if (enemies.size() >= static_cast<size_t>(kMaxEnemies))
     throw std::logic_error("coinrun: more enemies than kMaxEnemies");

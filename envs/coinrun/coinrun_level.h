@@ -46,7 +46,7 @@ struct LevelTheme {
   int agent = 0;       ///< < kNumAgentThemes
 };
 
-constexpr int kWorldWidth = 64;   ///< coinrun.md: a 64x64 tile grid
+constexpr int kWorldWidth = 64;  ///< coinrun.md: a 64x64 tile grid
 constexpr int kWorldHeight = 64;
 constexpr int kMaxDy = 5;  ///< coinrun.md: int(max_jump^2 / (2 gravity) - 0.5)
 constexpr int kMaxDx = 7;  ///< coinrun.md: int(maxspeed * 2 max_jump / gravity - 0.5)
@@ -64,10 +64,10 @@ constexpr uint8_t kSawBit = 2;
 struct Level {
   uint32_t seed = 0;
   DistributionMode mode = DistributionMode::Easy;
-  int difficulty = 1;    ///< procgen's dif, 1..3
-  int num_sections = 0;  ///< sections actually built
-  int danger = 0;        ///< pit danger: 0 lava, 1 saws, 2 enemies
-  std::array<Tile, kWorldWidth * kWorldHeight> tiles{};   ///< index y * kWorldWidth + x, y up
+  int difficulty = 1;                                    ///< procgen's dif, 1..3
+  int num_sections = 0;                                  ///< sections actually built
+  int danger = 0;                                        ///< pit danger: 0 lava, 1 saws, 2 enemies
+  std::array<Tile, kWorldWidth * kWorldHeight> tiles{};  ///< index y * kWorldWidth + x, y up
   std::array<uint8_t, kWorldWidth * kWorldHeight> objects{};  ///< kCrateBit | kSawBit per cell
   std::vector<Cell> crates;  ///< cells holding a crate (no duplicates)
   std::vector<Cell> saws;
@@ -98,8 +98,12 @@ struct Level {
   void add_enemy(float x, float y, float vx);
 };
 
-inline bool is_wall(Tile t) { return t == Tile::WallMid || t == Tile::WallTop; }
-inline bool is_lava(Tile t) { return t == Tile::LavaMid || t == Tile::LavaTop; }
+inline bool is_wall(Tile t) {
+  return t == Tile::WallMid || t == Tile::WallTop;
+}
+inline bool is_lava(Tile t) {
+  return t == Tile::LavaMid || t == Tile::LavaTop;
+}
 
 /// Generates the level for `seed`; the same seed and mode always give the same level.
 Level generate_level(uint32_t seed, DistributionMode mode);

@@ -18,10 +18,14 @@ constexpr int kHeadroom = 16;
 constexpr int kShift = 4;  ///< fixed-point bits for OpenCV's sub-pixel circles
 constexpr float kOne = 1 << kShift;
 
-cv::Scalar colour(Rgb c) { return cv::Scalar(c.r, c.g, c.b); }
+cv::Scalar colour(Rgb c) {
+  return cv::Scalar(c.r, c.g, c.b);
+}
 
 /// procgen's to_shade: a grey level from a fraction in [0, 1].
-uint8_t to_shade(float f) { return static_cast<uint8_t>(std::clamp(int(f * 255), 0, 255)); }
+uint8_t to_shade(float f) {
+  return static_cast<uint8_t>(std::clamp(int(f * 255), 0, 255));
+}
 
 /// A filled rectangle [x0, x1) x [y0, y1), clipped: one row written pixel by pixel, the others
 /// copied from it (much cheaper than cv::rectangle for the many small rectangles drawn here).
@@ -47,8 +51,8 @@ void disc(cv::Mat& m, float cx, float cy, float r, Rgb c) {
 constexpr Rgb kBackgrounds[kNumBackgrounds] = {{125, 190, 235}, {240, 205, 165}, {180, 225, 185},
                                                {200, 190, 235}, {245, 235, 185}, {165, 180, 200}};
 constexpr Rgb kWalls[kNumWallThemes][2] = {
-    {{140, 95, 60}, {180, 130, 85}},    // dirt
-    {{140, 95, 60}, {90, 170, 60}},     // grass
+    {{140, 95, 60}, {180, 130, 85}},     // dirt
+    {{140, 95, 60}, {90, 170, 60}},      // grass
     {{115, 105, 140}, {175, 155, 205}},  // planet
     {{210, 180, 115}, {240, 215, 155}},  // sand
     {{150, 170, 190}, {245, 250, 255}},  // snow
@@ -56,9 +60,9 @@ constexpr Rgb kWalls[kNumWallThemes][2] = {
 };
 constexpr Rgb kAgents[kNumAgentThemes] = {
     {235, 205, 165}, {60, 120, 230}, {60, 190, 90}, {240, 120, 180}, {250, 220, 60}};
-constexpr Rgb kEnemies[kNumEnemyThemes] = {{100, 200, 80},  {150, 80, 200},  {60, 140, 230},
-                                           {60, 200, 120},  {130, 130, 130}, {200, 150, 80},
-                                           {220, 50, 50},   {80, 200, 80},   {240, 130, 170}};
+constexpr Rgb kEnemies[kNumEnemyThemes] = {{100, 200, 80}, {150, 80, 200}, {60, 140, 230},
+                                           {60, 200, 120}, {0, 160, 160},  {200, 150, 80},
+                                           {220, 50, 50},  {80, 200, 80},  {240, 130, 170}};
 
 }  // namespace
 
@@ -71,8 +75,8 @@ Palette palette_for(const LevelTheme& theme) {
   p.lava_top = {255, 170, 40};
   p.crate = {185, 125, 60};
   p.crate_edge = {110, 70, 30};
-  p.saw = {150, 150, 160};
-  p.saw_hub = {70, 70, 80};
+  p.saw = {150, 150, 165};
+  p.saw_hub = {50, 50, 60};
   p.coin = {255, 210, 0};
   p.coin_edge = {190, 135, 0};
   p.agent = kAgents[theme.agent];
@@ -95,10 +99,11 @@ Renderer::Renderer(const Level& level, int resolution)
       unit_(static_cast<float>(resolution) / kVisibleTiles),
       palette_(palette_for(level.theme)) {
   // The cache spans the grid plus the margin across, and from the margin below the floor up to
-  // what a camera can see above the highest solid cell.
+  // what a camera can see above the highest cell the agent can stand on (left of the coin; the
+  // solid block right of it only needs drawing as high as a camera looks).
   int highest = 0;
   for (int j = 0; j < kWorldHeight - 1; ++j)
-    for (int i = 1; i < kWorldWidth - 1; ++i)
+    for (int i = 1; i <= std::min(level.coin.x, kWorldWidth - 2); ++i)
       if (level.tile(i, j) != Tile::Space || level.object(i, j)) highest = std::max(highest, j);
   cache_top_ = std::min(kWorldHeight + kMargin, highest + 1 + kHeadroom);
   cache_w_ = px_x(kWorldWidth + kMargin);
@@ -136,7 +141,9 @@ Renderer::Renderer(const Level& level, int resolution)
     fill_rect(m, x0 + edge, y0 + edge, x1 - edge, y1 - edge, p.crate);
   }
   const auto centre_x = [&](int cx) { return (cx + 0.5f + kMargin) * unit_; };
-  const auto centre_y = [&](int cy) { return (static_cast<float>(cache_top_) - cy - 0.5f) * unit_; };
+  const auto centre_y = [&](int cy) {
+    return (static_cast<float>(cache_top_) - cy - 0.5f) * unit_;
+  };
   for (const Cell& c : level.saws) {
     disc(m, centre_x(c.x), centre_y(c.y), 0.47f * unit_, p.saw);
     disc(m, centre_x(c.x), centre_y(c.y), 0.17f * unit_, p.saw_hub);
@@ -145,8 +152,7 @@ Renderer::Renderer(const Level& level, int resolution)
   disc(m, centre_x(level.coin.x), centre_y(level.coin.y), 0.28f * unit_, p.coin);
 }
 
-void Renderer::render(const Level& level, const State& s, bool paint_velocity,
-                      uint8_t* rgb) const {
+void Renderer::render(const Level& level, const State& s, bool paint_velocity, uint8_t* rgb) const {
   const int res = resolution_;
   const float half = kVisibleTiles / 2;
   const int ox = px_x(s.x - half), oy = px_y(s.y + half);
@@ -190,9 +196,12 @@ void Renderer::render(const Level& level, const State& s, bool paint_velocity,
     disc(out, sx(eye_x), sy(ey + 0.1f), 0.1f * unit_, palette_.agent_eye);
   }
 
-  // The agent: its collision box, with an eye on the side it faces.
-  fill_rect(out, ix(s.x - kAgentRx), iy(s.y + kAgentRy), ix(s.x + kAgentRx), iy(s.y - kAgentRy),
-            palette_.agent);
+  // The agent: its collision box, outlined, with an eye on the side it faces.
+  const int ax0 = ix(s.x - kAgentRx), ay0 = iy(s.y + kAgentRy);
+  const int ax1 = ix(s.x + kAgentRx), ay1 = iy(s.y - kAgentRy);
+  const int line = std::max(1, static_cast<int>(std::lround(unit_ / 10)));
+  fill_rect(out, ax0, ay0, ax1, ay1, palette_.agent_eye);
+  fill_rect(out, ax0 + line, ay0 + line, ax1 - line, ay1 - line, palette_.agent);
   const float eye_x0 = s.facing_right ? s.x + 0.05f : s.x - 0.4f;
   fill_rect(out, ix(eye_x0), iy(s.y + 0.35f), std::max(ix(eye_x0) + 1, ix(eye_x0 + 0.35f)),
             std::max(iy(s.y + 0.35f) + 1, iy(s.y + 0.15f)), palette_.agent_eye);

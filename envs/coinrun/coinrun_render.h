@@ -19,13 +19,17 @@ namespace ilpo::envs::coinrun {
 struct Rgb {
   uint8_t r = 0, g = 0, b = 0;
 };
-inline bool operator==(Rgb a, Rgb b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
-inline bool operator!=(Rgb a, Rgb b) { return !(a == b); }
+inline bool operator==(Rgb a, Rgb b) {
+  return a.r == b.r && a.g == b.g && a.b == b.b;
+}
+inline bool operator!=(Rgb a, Rgb b) {
+  return !(a == b);
+}
 
 /// The colours one level is drawn with (from its LevelTheme).
 struct Palette {
-  Rgb background, wall, wall_top, lava, lava_top, crate, crate_edge, saw, saw_hub, coin,
-      coin_edge, agent, agent_eye;
+  Rgb background, wall, wall_top, lava, lava_top, crate, crate_edge, saw, saw_hub, coin, coin_edge,
+      agent, agent_eye;
   Rgb enemies[kNumEnemyThemes];
 };
 

@@ -99,13 +99,12 @@ void move_enemy(const Level& level, float y, EnemyState& e) {
     bool reflect = false;
     for (int i = 0; i < 2; ++i)
       for (int j = 0; j < 2; ++j) {
-        const Tile t =
-            level.tile_at(nx + r * kCornerMargin * (2 * i - 1), y + r * kCornerMargin * (2 * j - 1));
+        const Tile t = level.tile_at(nx + r * kCornerMargin * (2 * i - 1),
+                                     y + r * kCornerMargin * (2 * j - 1));
         reflect = reflect || is_wall(t) || t == Tile::EnemyBarrier;
       }
     if (reflect) {
-      const float delta =
-          dx < 0 ? std::ceil(nx - r) - (nx - r) : std::floor(nx + r) - (nx + r);
+      const float delta = dx < 0 ? std::ceil(nx - r) - (nx - r) : std::floor(nx + r) - (nx + r);
       e.vx = -e.vx;
       nx += 2 * delta;
     }
@@ -122,8 +121,8 @@ bool out_of_world(const State& s) {
 
 bool operator==(const State& a, const State& b) {
   if (a.x != b.x || a.y != b.y || a.vx != b.vx || a.vy != b.vy || a.last_y != b.last_y ||
-      a.on_crate != b.on_crate || a.supported != b.supported ||
-      a.facing_right != b.facing_right || a.time != b.time || a.num_enemies != b.num_enemies)
+      a.on_crate != b.on_crate || a.supported != b.supported || a.facing_right != b.facing_right ||
+      a.time != b.time || a.num_enemies != b.num_enemies)
     return false;
   for (int i = 0; i < a.num_enemies; ++i)
     if (a.enemies[i].x != b.enemies[i].x || a.enemies[i].vx != b.enemies[i].vx) return false;

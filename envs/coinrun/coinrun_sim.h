@@ -25,11 +25,11 @@ namespace ilpo::envs::coinrun {
 
 // Constants of coinrun.md ("World and physics"), procgen's CoinRun::game_reset.
 constexpr float kGravity = 0.2f;
-constexpr float kMaxJump = 1.5f;    ///< jump take-off speed, and the |vy| clip
+constexpr float kMaxJump = 1.5f;  ///< jump take-off speed, and the |vy| clip
 constexpr float kAirControl = 0.15f;
-constexpr float kMaxSpeed = 0.5f;   ///< horizontal speed limit, tiles per step
+constexpr float kMaxSpeed = 0.5f;  ///< horizontal speed limit, tiles per step
 constexpr float kMixRate = 0.2f;
-constexpr float kAgentRx = 0.5f;    ///< agent half-extents
+constexpr float kAgentRx = 0.5f;  ///< agent half-extents
 constexpr float kAgentRy = 0.5787f;
 constexpr float kEntityRadius = 0.5f;  ///< saws, crates and enemies fill one cell
 constexpr float kEnemySpeed = 0.15f;
@@ -52,16 +52,18 @@ struct EnemyState {
 struct State {
   float x = 0, y = 0, vx = 0, vy = 0;  ///< agent centre and velocity, tiles (per step), y up
   float last_y = 0;                    ///< agent y before the last step (crate landings)
-  bool on_crate = false;      ///< the last step ended standing on a crate
-  bool supported = false;     ///< the agent had support at the start of the last step
-  bool facing_right = true;   ///< for rendering
-  int32_t time = 0;           ///< steps taken
+  bool on_crate = false;               ///< the last step ended standing on a crate
+  bool supported = false;              ///< the agent had support at the start of the last step
+  bool facing_right = true;            ///< for rendering
+  int32_t time = 0;                    ///< steps taken
   int32_t num_enemies = 0;
   std::array<EnemyState, kMaxEnemies> enemies{};
 };
 
 bool operator==(const State& a, const State& b);
-inline bool operator!=(const State& a, const State& b) { return !(a == b); }
+inline bool operator!=(const State& a, const State& b) {
+  return !(a == b);
+}
 
 enum class EndCause : uint8_t { None, Coin, Lava, Saw, Enemy, OutOfWorld };
 

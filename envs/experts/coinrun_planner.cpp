@@ -35,7 +35,9 @@ uint64_t mix(uint64_t h, uint64_t v) {
   return h ^ (h >> 31);
 }
 
-int64_t quantise(float v, float scale) { return std::lround(v * scale); }
+int64_t quantise(float v, float scale) {
+  return std::lround(v * scale);
+}
 
 /// The coarse state: agent position to 0.2 tiles, velocity to 0.1 / 0.2 tiles per step, the
 /// crate flag, and the enemies close enough to matter (position to 0.5 tiles and direction).

@@ -25,8 +25,8 @@ struct CoinRunPlannerOptions {
 
 /// What one search found.
 struct CoinRunPlan {
-  std::vector<int> moves;                  ///< procgen move codes, one per step
-  std::vector<coinrun::State> states;      ///< the state after each move
+  std::vector<int> moves;              ///< procgen move codes, one per step
+  std::vector<coinrun::State> states;  ///< the state after each move
   bool reaches_coin = false;
   int expansions = 0;
 };

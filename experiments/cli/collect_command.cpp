@@ -1,4 +1,5 @@
 #include "experiments/cli/collect_command.h"
+#include "experiments/runner/progress_line.h"
 
 #include <unistd.h>
 
@@ -30,51 +31,6 @@ struct CollectArgs {
   bool overwrite = false;
 };
 
-std::string clock_text(double seconds) {
-  const auto s = static_cast<long>(seconds + 0.5);
-  char text[32];
-  if (s >= 3600)
-    std::snprintf(text, sizeof text, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
-  else
-    std::snprintf(text, sizeof text, "%ld:%02ld", s / 60, s % 60);
-  return text;
-}
-
-/// One stderr line redrawn in place, at most ten times a second.
-class ProgressLine {
- public:
-  explicit ProgressLine(int64_t target) : target_(target), live_(::isatty(STDERR_FILENO) != 0) {}
-
-  void update(int64_t steps, int64_t episodes, bool final = false) {
-    const auto now = Clock::now();
-    if (!final && (!live_ || now - last_ < std::chrono::milliseconds(100))) return;
-    last_ = now;
-    const double elapsed = std::chrono::duration<double>(now - start_).count();
-    const double fraction =
-        std::min(1.0, static_cast<double>(steps) / static_cast<double>(target_));
-    constexpr int kWidth = 24;
-    const int filled = static_cast<int>(fraction * kWidth);
-    const std::string bar = std::string(filled, '#') + std::string(kWidth - filled, '.');
-    const std::string eta = final       ? "done in " + clock_text(elapsed)
-                            : steps > 0 ? "ETA " + clock_text(elapsed * (1.0 - fraction) / fraction)
-                                        : "ETA ?";
-    // Live: return to the line start, redraw, clear what is left of the previous draw.
-    std::fprintf(stderr, "%s[%s] %3d%% | %lld episodes | %lld/%lld steps | %s%s%s",
-                 live_ ? "\r" : "", bar.c_str(), static_cast<int>(100 * fraction),
-                 static_cast<long long>(episodes), static_cast<long long>(steps),
-                 static_cast<long long>(target_), eta.c_str(), live_ ? "\033[K" : "",
-                 final ? "\n" : "");
-    std::fflush(stderr);
-  }
-
- private:
-  using Clock = std::chrono::steady_clock;
-  int64_t target_;
-  bool live_;
-  Clock::time_point start_ = Clock::now();
-  Clock::time_point last_{};
-};
-
 void run_collect(const CollectArgs& args) {
   envs::EnvParams params;
   for (const std::string& text : args.env_params)
@@ -87,11 +43,13 @@ void run_collect(const CollectArgs& args) {
   options.seed = args.seed;
   options.clean_eval_episodes = args.clean_episodes;
 
-  ProgressLine progress(args.steps);
-  const data::CollectSummary s = data::collect_demonstrations(
-      args.env, params, args.expert, options, args.out, args.overwrite,
-      [&](int64_t steps, int64_t episodes) { progress.update(steps, episodes); });
-  progress.update(s.steps, s.episodes, /*final=*/true);
+  runner::ProgressLine progress("collect " + args.env, args.steps, "steps");
+  const data::CollectSummary s =
+      data::collect_demonstrations(args.env, params, args.expert, options, args.out, args.overwrite,
+                                   [&](int64_t steps, int64_t episodes) {
+                                     progress.update(steps, std::to_string(episodes) + " episodes");
+                                   });
+  progress.finish(s.steps, std::to_string(s.episodes) + " episodes");
 
   std::printf("wrote %s (%s): %lld episodes, %lld steps\n", s.dataset_dir.c_str(),
               s.dataset_id.c_str(), static_cast<long long>(s.episodes),

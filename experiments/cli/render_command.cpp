@@ -139,8 +139,7 @@ void run_render(const RenderArgs& args) {
   const int limit = args.max_steps > 0 ? args.max_steps : env->spec().max_episode_steps;
   int steps = 0;
   do {
-    const int action =
-        expert ? expert->act(*env, obs) : rng.uniform_int(env->spec().num_actions);
+    const int action = expert ? expert->act(*env, obs) : rng.uniform_int(env->spec().num_actions);
     env->step(action, r);
     episode_return += r.reward;
     std::swap(obs, r.observation);

@@ -7,13 +7,20 @@ namespace ilpo::config {
 
 const char* to_string(KeyType type) {
   switch (type) {
-    case KeyType::Int: return "int";
-    case KeyType::Double: return "float";
-    case KeyType::Bool: return "bool";
-    case KeyType::String: return "string";
-    case KeyType::Choice: return "choice";
-    case KeyType::Seeds: return "seeds";
-    case KeyType::StringMap: return "map";
+    case KeyType::Int:
+      return "int";
+    case KeyType::Double:
+      return "float";
+    case KeyType::Bool:
+      return "bool";
+    case KeyType::String:
+      return "string";
+    case KeyType::Choice:
+      return "choice";
+    case KeyType::Seeds:
+      return "seeds";
+    case KeyType::StringMap:
+      return "map";
   }
   return "?";
 }
@@ -24,37 +31,64 @@ const std::vector<ConfigKey>& config_schema() {
       {"name", T::String, "\"\"", "run name; empty: the config file's name"},
       {"method", T::Choice, "ilpo", "the method to run", {}, {}, {"ilpo", "random", "expert"}},
       {"seeds", T::Seeds, "[0]", "seeds to run: a list, or a count N meaning 0..N-1"},
-      {"device", T::Choice, "cpu", "where networks run; auto picks cuda when available", {}, {}, {"cpu", "cuda", "auto"}},
-      {"threads", T::Int, "1", "LibTorch intra-op threads per process (1 is fastest for small nets)", 1, 256},
+      {"device",
+       T::Choice,
+       "cpu",
+       "where networks run; auto picks cuda when available",
+       {},
+       {},
+       {"cpu", "cuda", "auto"}},
+      {"threads", T::Int, "1",
+       "LibTorch intra-op threads per process (1 is fastest for small nets)", 1, 256},
 
       {"env.name", T::String, "CartPole-v1", "registered environment (ilpo envs list)"},
       {"env.params", T::StringMap, "{}", "environment parameters, e.g. {max_episode_steps: 200}"},
 
       {"demos.path", T::String, "\"\"", "an existing Minari-layout dataset; empty: generate one"},
       {"demos.generate.expert", T::String, "scripted", "expert that generates the demonstrations"},
-      {"demos.generate.steps", T::Int, "50000", "demonstration transitions to record (whole episodes)", 1, 1e9},
-      {"demos.generate.noise", T::Double, "0.25", "probability of a uniformly random action in the demonstrations", 0, 1},
+      {"demos.generate.steps", T::Int, "50000",
+       "demonstration transitions to record (whole episodes)", 1, 1e9},
+      {"demos.generate.noise", T::Double, "0.25",
+       "probability of a uniformly random action in the demonstrations", 0, 1},
       {"demos.generate.seed", T::Int, "0", "seed of the demonstration episodes and noise", 0, 1e15},
-      {"demos.cache_dir", T::String, "demos", "where generated datasets are cached, keyed by their settings"},
-      {"demos.validation_fraction", T::Double, "0.1", "fraction of demonstration episodes held out for validation", 0, 0.9},
+      {"demos.cache_dir", T::String, "demos",
+       "where generated datasets are cached, keyed by their settings"},
+      {"demos.validation_fraction", T::Double, "0.1",
+       "fraction of demonstration episodes held out for validation", 0, 0.9},
 
-      {"schedule.interactions", T::Int, "1000", "environment interactions of the online phase (paper: 1000)", 0, 1e9},
-      {"schedule.eval_every", T::Int, "50", "evaluate every this many interactions (paper: 50)", 1, 1e9},
-      {"schedule.eval_episodes", T::Int, "10", "greedy episodes per evaluation, run as one batch (paper: 10)", 1, 100000},
+      {"schedule.interactions", T::Int, "1000",
+       "environment interactions of the online phase (paper: 1000)", 0, 1e9},
+      {"schedule.eval_every", T::Int, "50", "evaluate every this many interactions (paper: 50)", 1,
+       1e9},
+      {"schedule.eval_episodes", T::Int, "10",
+       "greedy episodes per evaluation, run as one batch (paper: 10)", 1, 100000},
 
-      {"ilpo.latent_actions", T::Int, "0", "|Z|, the number of latent actions; 0: the env's action count", 0, 1024},
+      {"ilpo.latent_actions", T::Int, "0",
+       "|Z|, the number of latent actions; 0: the env's action count", 0, 1024},
       {"ilpo.net", T::Choice, "mlp", "network family", {}, {}, {"mlp"}},
-      {"ilpo.epochs", T::Int, "5", "epochs of step 1 over the demonstrations (paper: 1000; its code: 100)", 1, 100000},
+      {"ilpo.epochs", T::Int, "5",
+       "epochs of step 1 over the demonstrations (paper: 1000; its code: 100)", 1, 100000},
       {"ilpo.batch_size", T::Int, "32", "step-1 minibatch size", 1, 1e6},
       {"ilpo.lr", T::Double, "2e-4", "step-1 Adam learning rate", 0, 1},
       {"ilpo.beta1", T::Double, "0.5", "step-1 Adam beta1", 0, 0.999999},
-      {"ilpo.normalize", T::Bool, "false", "standardise states and deltas by the dataset's statistics in step 1"},
-      {"ilpo.step1_checkpoint", T::String, "\"\"", "reuse this step-1 checkpoint instead of training step 1"},
-      {"ilpo.share_step1", T::Bool, "false", "train step 1 once (first seed) and reuse it for every seed's step 2"},
-      {"ilpo.remap_batch_size", T::Int, "32", "step-2 minibatch size (updates start once the buffer holds one)", 1, 1e6},
+      {"ilpo.normalize", T::Bool, "false",
+       "standardise states and deltas by the dataset's statistics in step 1"},
+      {"ilpo.step1_checkpoint", T::String, "\"\"",
+       "reuse this step-1 checkpoint instead of training step 1"},
+      {"ilpo.share_step1", T::Bool, "false",
+       "train step 1 once (first seed) and reuse it for every seed's step 2"},
+      {"ilpo.remap_batch_size", T::Int, "32",
+       "step-2 minibatch size (updates start once the buffer holds one)", 1, 1e6},
       {"ilpo.remap_lr", T::Double, "2e-3", "step-2 Adam learning rate", 0, 1},
-      {"ilpo.epsilon", T::Double, "0.2", "probability of a random action while learning online", 0, 1},
-      {"ilpo.label_distance", T::Choice, "state", "closest-latent labelling: distance in state or E_p space", {}, {}, {"state", "embedding"}},
+      {"ilpo.epsilon", T::Double, "0.2", "probability of a random action while learning online", 0,
+       1},
+      {"ilpo.label_distance",
+       T::Choice,
+       "state",
+       "closest-latent labelling: distance in state or E_p space",
+       {},
+       {},
+       {"state", "embedding"}},
   };
   return schema;
 }
@@ -99,7 +133,8 @@ std::string describe_allowed(const ConfigKey& key) {
   if (!key.choices.empty()) {
     for (size_t i = 0; i < key.choices.size(); ++i) out << (i ? " | " : "") << key.choices[i];
   } else if (key.min || key.max) {
-    out << (key.min ? std::to_string(*key.min) : "-inf") << " .. " << (key.max ? std::to_string(*key.max) : "inf");
+    out << (key.min ? std::to_string(*key.min) : "-inf") << " .. "
+        << (key.max ? std::to_string(*key.max) : "inf");
     std::string text = out.str();
     // Trim "1.000000" to "1" for readability.
     auto trim = [](std::string s) {

@@ -22,7 +22,7 @@ enum class KeyType {
 const char* to_string(KeyType type);
 
 struct ConfigKey {
-  std::string path;          ///< dotted, e.g. "ilpo.epochs"
+  std::string path;  ///< dotted, e.g. "ilpo.epochs"
   KeyType type;
   std::string default_yaml;  ///< the default, as YAML text
   std::string doc;           ///< one line

@@ -61,7 +61,8 @@ ConfigTree ConfigTree::load_string(const std::string& yaml_text, const std::stri
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {
-    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    throw InputError(source + ":" + std::to_string(e.mark.line + 1) +
+                     ": YAML syntax error: " + e.msg);
   }
   if (root.IsNull()) return tree;  // an empty file: all defaults
   if (!root.IsMap()) throw InputError(source + ": expected a map of config keys at the top level");
@@ -78,8 +79,8 @@ void ConfigTree::walk(const YAML::Node& node, const std::string& prefix) {
       set(key, item.second, where(source_, item.first));
     } else if (is_prefix_of_some_key(key)) {
       if (!item.second.IsMap())
-        throw InputError(where(source_, item.first) + ": key '" + key + "': expected a map of keys, got " +
-                         scalar_text(item.second));
+        throw InputError(where(source_, item.first) + ": key '" + key +
+                         "': expected a map of keys, got " + scalar_text(item.second));
       walk(item.second, key);
     } else {
       throw InputError(where(source_, item.first) + ": unknown key '" + key + "'; did you mean '" +
@@ -92,14 +93,17 @@ void ConfigTree::set(const std::string& key, const YAML::Node& node, const std::
   const ConfigKey& k = *find_key(key);
   const std::string head = at + ": key '" + key + "': ";
   auto check_range = [&](double v) {
-    if (!std::isfinite(v)) throw InputError(head + "expected a finite number, got " + scalar_text(node));
+    if (!std::isfinite(v))
+      throw InputError(head + "expected a finite number, got " + scalar_text(node));
     if ((k.min && v < *k.min) || (k.max && v > *k.max))
-      throw InputError(head + "value " + scalar_text(node) + " outside the allowed range " + describe_allowed(k));
+      throw InputError(head + "value " + scalar_text(node) + " outside the allowed range " +
+                       describe_allowed(k));
   };
   switch (k.type) {
     case KeyType::Int: {
       int64_t v;
-      if (!try_as(node, v)) throw InputError(head + "expected an integer, got " + scalar_text(node));
+      if (!try_as(node, v))
+        throw InputError(head + "expected an integer, got " + scalar_text(node));
       check_range(static_cast<double>(v));
       break;
     }
@@ -111,23 +115,28 @@ void ConfigTree::set(const std::string& key, const YAML::Node& node, const std::
     }
     case KeyType::Bool: {
       bool v;
-      if (!try_as(node, v)) throw InputError(head + "expected true or false, got " + scalar_text(node));
+      if (!try_as(node, v))
+        throw InputError(head + "expected true or false, got " + scalar_text(node));
       break;
     }
     case KeyType::String:
-      if (!node.IsScalar() && !node.IsNull()) throw InputError(head + "expected a string, got " + scalar_text(node));
+      if (!node.IsScalar() && !node.IsNull())
+        throw InputError(head + "expected a string, got " + scalar_text(node));
       break;
     case KeyType::Choice: {
       const std::string v = node.IsScalar() ? node.Scalar() : "";
       bool ok = false;
       for (const auto& c : k.choices) ok = ok || c == v;
-      if (!ok) throw InputError(head + "expected one of " + describe_allowed(k) + ", got " + scalar_text(node));
+      if (!ok)
+        throw InputError(head + "expected one of " + describe_allowed(k) + ", got " +
+                         scalar_text(node));
       break;
     }
     case KeyType::Seeds: {
       int64_t count;
       if (try_as(node, count)) {
-        if (count < 1) throw InputError(head + "a seed count must be >= 1, got " + scalar_text(node));
+        if (count < 1)
+          throw InputError(head + "a seed count must be >= 1, got " + scalar_text(node));
       } else if (node.IsSequence()) {
         if (node.size() == 0) throw InputError(head + "the seed list is empty");
         for (const auto& s : node) {
@@ -184,9 +193,15 @@ const YAML::Node& ConfigTree::value(const std::string& key) const {
   return it->second;
 }
 
-int64_t ConfigTree::get_int(const std::string& key) const { return value(key).as<int64_t>(); }
-double ConfigTree::get_double(const std::string& key) const { return value(key).as<double>(); }
-bool ConfigTree::get_bool(const std::string& key) const { return value(key).as<bool>(); }
+int64_t ConfigTree::get_int(const std::string& key) const {
+  return value(key).as<int64_t>();
+}
+double ConfigTree::get_double(const std::string& key) const {
+  return value(key).as<double>();
+}
+bool ConfigTree::get_bool(const std::string& key) const {
+  return value(key).as<bool>();
+}
 std::string ConfigTree::get_string(const std::string& key) const {
   const YAML::Node& node = value(key);
   return node.IsNull() ? "" : node.Scalar();

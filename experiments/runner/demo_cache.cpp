@@ -61,19 +61,22 @@ std::string resolve_demonstrations(const config::ExperimentConfig& config) {
   std::error_code ec;
   fs::create_directories(config.demos.cache_dir, ec);
   if (ec) throw InputError("demos.cache_dir '" + config.demos.cache_dir + "': " + ec.message());
-  const std::string dir = (fs::path(config.demos.cache_dir) / demo_cache_name(config.env, config.demos)).string();
+  const std::string dir =
+      (fs::path(config.demos.cache_dir) / demo_cache_name(config.env, config.demos)).string();
   FileLock lock(dir + ".lock");
   // The writer renames a complete dataset into place, so a directory that exists is complete.
   if (fs::is_directory(dir)) return dir;
-  spdlog::info("generating demonstrations: {} ({} steps, noise {})", dir, config.demos.steps, config.demos.noise);
+  spdlog::info("generating demonstrations: {} ({} steps, noise {})", dir, config.demos.steps,
+               config.demos.noise);
   data::CollectOptions options;
   options.steps = config.demos.steps;
   options.noise = config.demos.noise;
   options.seed = config.demos.seed;
-  const auto summary = data::collect_demonstrations(config.env.name, config.env.params, config.demos.expert,
-                                                    options, dir, /*overwrite=*/false);
-  spdlog::info("demonstrations: {} episodes, {} steps, mean return {:.1f}, clean expert return {:.1f}",
-               summary.episodes, summary.steps, summary.mean_return, summary.clean_return);
+  const auto summary = data::collect_demonstrations(
+      config.env.name, config.env.params, config.demos.expert, options, dir, /*overwrite=*/false);
+  spdlog::info(
+      "demonstrations: {} episodes, {} steps, mean return {:.1f}, clean expert return {:.1f}",
+      summary.episodes, summary.steps, summary.mean_return, summary.clean_return);
   return dir;
 }
 

@@ -11,6 +11,7 @@
 #include "experiments/runner/atomic_file.h"
 #include "experiments/runner/demo_cache.h"
 #include "experiments/runner/method_factory.h"
+#include "experiments/runner/progress_line.h"
 #include "ilpo/data/demo_dataset.h"
 #include "ilpo/eval/greedy_eval.h"
 #include "ilpo/methods/reference_methods.h"
@@ -27,13 +28,15 @@ constexpr int kReferenceEpisodes = 100;
 
 using Clock = std::chrono::steady_clock;
 
-double reference_return(methods::Method& method, const envs::VectorEnv::Factory& make, uint64_t seed) {
+double reference_return(methods::Method& method, const envs::VectorEnv::Factory& make,
+                        uint64_t seed) {
   return eval::evaluate_greedy(method, make, {kReferenceEpisodes, seed, 1}).mean;
 }
 
-std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& config, const envs::VectorEnv::Factory& make,
-                                   const data::TransitionSplit& demos, uint64_t seed, const std::string& out_dir,
-                                   std::vector<CurveRow>& all_rows) {
+std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& config,
+                                   const envs::VectorEnv::Factory& make,
+                                   const data::TransitionSplit& demos, uint64_t seed,
+                                   const std::string& out_dir, std::vector<CurveRow>& all_rows) {
   namespace fs = std::filesystem;
   const auto start = Clock::now();
   const std::string run_dir = (fs::path(out_dir) / ("seed_" + std::to_string(seed))).string();
@@ -60,15 +63,17 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& config, const
     rows.push_back(row);
     all_rows.push_back(row);
     write_file_atomically((fs::path(out_dir) / "curves.csv").string(), to_csv(all_rows));
-    spdlog::info("{} seed {} interactions {:>5}: return {:8.2f} ± {:.2f}", config.method, seed, interactions,
-                 result.mean, result.std);
+    spdlog::info("{} seed {} interactions {:>5}: return {:8.2f} ± {:.2f}", config.method, seed,
+                 interactions, result.mean, result.std);
   };
 
   const int64_t budget = method->learns_online() ? config.schedule.interactions : 0;
   envs::StepResult result;
   envs::Observation observation = train_env->reset(envs::derive_seed(seed, kTrainEnv));
+  ProgressLine progress(config.method + " seed " + std::to_string(seed), budget, "interactions");
   for (int64_t t = 0; t < budget; ++t) {
     if (t % config.schedule.eval_every == 0) evaluate(t);
+    progress.update(t, "return " + std::to_string(static_cast<int>(rows.back().return_mean)));
     const int action = method->act_online(*train_env, observation);
     train_env->step(action, result);
     method->observe_online({observation, action, result});
@@ -80,9 +85,12 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& config, const
   // The final point; methods that do not learn online get a flat curve with the same x-axis.
   if (method->learns_online()) {
     evaluate(budget);
+    progress.finish(budget, "return " + std::to_string(static_cast<int>(rows.back().return_mean)));
   } else {
-    const CurveRow& first = (evaluate(0), rows.back());
-    for (int64_t t = config.schedule.eval_every; t <= config.schedule.interactions; t += config.schedule.eval_every) {
+    evaluate(0);
+    const CurveRow first = rows.back();  // a copy: rows grows below
+    for (int64_t t = config.schedule.eval_every; t <= config.schedule.interactions;
+         t += config.schedule.eval_every) {
       CurveRow copy = first;
       copy.interactions = t;
       rows.push_back(copy);
@@ -96,10 +104,12 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& config, const
 
 }  // namespace
 
-ExperimentResult run_experiment(const config::ExperimentConfig& config, const std::string& resolved_yaml,
-                                const std::string& out_dir) {
+ExperimentResult run_experiment(const config::ExperimentConfig& config,
+                                const std::string& resolved_yaml, const std::string& out_dir) {
   namespace fs = std::filesystem;
-  const envs::VectorEnv::Factory make = [&config] { return envs::make_env(config.env.name, config.env.params); };
+  const envs::VectorEnv::Factory make = [&config] {
+    return envs::make_env(config.env.name, config.env.params);
+  };
   const envs::EnvSpec spec = make()->spec();
 
   // Load demonstrations before writing anything, so a bad dataset leaves no results behind.
@@ -110,15 +120,15 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config, const st
     const std::string dataset_dir = resolve_demonstrations(config);
     const data::DemoDataset dataset = data::DemoDataset::load(dataset_dir);
     if (dataset.metadata().env_spec.name != spec.name)
-      throw InputError(dataset_dir + ": dataset was recorded on " + dataset.metadata().env_spec.name +
-                       ", the config's env is " + spec.name);
+      throw InputError(dataset_dir + ": dataset was recorded on " +
+                       dataset.metadata().env_spec.name + ", the config's env is " + spec.name);
     demos = data::split_by_episode(dataset, {config.demos.validation_fraction, config.demos.seed});
     if (dataset.metadata().provenance.expert_clean_return) {
       expert_return = *dataset.metadata().provenance.expert_clean_return;
       expert_return_known = true;
     }
-    spdlog::info("demonstrations {}: {} train / {} validation transitions", dataset_dir, demos.train.size(),
-                 demos.validation.size());
+    spdlog::info("demonstrations {}: {} train / {} validation transitions", dataset_dir,
+                 demos.train.size(), demos.validation.size());
   }
 
   std::error_code ec;

@@ -23,7 +23,7 @@ struct ExperimentResult {
 
 /// `resolved_yaml` is written as config.yaml. Throws ilpo::InputError for bad input (datasets,
 /// unwritable output) before any result is written where it can.
-ExperimentResult run_experiment(const config::ExperimentConfig& config, const std::string& resolved_yaml,
-                                const std::string& out_dir);
+ExperimentResult run_experiment(const config::ExperimentConfig& config,
+                                const std::string& resolved_yaml, const std::string& out_dir);
 
 }  // namespace ilpo::runner

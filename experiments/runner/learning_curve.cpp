@@ -43,7 +43,8 @@ std::string to_csv(const std::vector<CurveRow>& rows) {
   return out.str();
 }
 
-RunSummary summarize(const std::vector<CurveRow>& rows, double expert_return, double random_return) {
+RunSummary summarize(const std::vector<CurveRow>& rows, double expert_return,
+                     double random_return) {
   RunSummary s;
   s.expert_return = expert_return;
   s.random_return = random_return;
@@ -64,19 +65,21 @@ RunSummary summarize(const std::vector<CurveRow>& rows, double expert_return, do
 
 std::string to_csv(const std::vector<RunSummary>& summaries) {
   std::ostringstream out;
-  out << "env,method,seed,final_return,best_return,interactions_to_expert,expert_return,random_return,final_score\n";
+  out << "env,method,seed,final_return,best_return,interactions_to_expert,expert_return,random_"
+         "return,final_score\n";
   for (const auto& s : summaries)
     out << s.env << "," << s.method << "," << s.seed << "," << number(s.final_return) << ","
-        << number(s.best_return) << "," << s.interactions_to_expert << "," << number(s.expert_return)
-        << "," << number(s.random_return) << "," << number(s.final_score) << "\n";
+        << number(s.best_return) << "," << s.interactions_to_expert << ","
+        << number(s.expert_return) << "," << number(s.random_return) << "," << number(s.final_score)
+        << "\n";
   return out.str();
 }
 
 std::string describe(const RunSummary& s) {
   std::ostringstream out;
-  out << s.env << " " << s.method << " seed " << s.seed << ": final return " << number(s.final_return)
-      << " (score " << number(std::round(s.final_score * 1000) / 1000) << "), best " << number(s.best_return)
-      << ", expert's return " << number(s.expert_return);
+  out << s.env << " " << s.method << " seed " << s.seed << ": final return "
+      << number(s.final_return) << " (score " << number(std::round(s.final_score * 1000) / 1000)
+      << "), best " << number(s.best_return) << ", expert's return " << number(s.expert_return);
   if (s.interactions_to_expert >= 0)
     out << " reached after " << s.interactions_to_expert << " interactions";
   else

@@ -9,13 +9,18 @@
 
 namespace ilpo::runner {
 
-bool method_uses_demonstrations(const std::string& method) { return method == "ilpo"; }
+bool method_uses_demonstrations(const std::string& method) {
+  return method == "ilpo";
+}
 
-std::unique_ptr<methods::Method> make_method(const config::ExperimentConfig& config, const envs::EnvSpec& spec,
+std::unique_ptr<methods::Method> make_method(const config::ExperimentConfig& config,
+                                             const envs::EnvSpec& spec,
                                              const data::TransitionSplit& demos, uint64_t seed,
                                              const std::string& run_dir) {
-  if (config.method == "random") return std::make_unique<methods::RandomMethod>(spec.num_actions, seed);
-  if (config.method == "expert") return std::make_unique<methods::ExpertMethod>(config.demos.expert, spec);
+  if (config.method == "random")
+    return std::make_unique<methods::RandomMethod>(spec.num_actions, seed);
+  if (config.method == "expert")
+    return std::make_unique<methods::ExpertMethod>(config.demos.expert, spec);
   if (config.method == "ilpo") {
     methods::IlpoOptions options = config.ilpo;
     options.seed = seed;

@@ -13,7 +13,8 @@ namespace ilpo::runner {
 bool method_uses_demonstrations(const std::string& method);
 
 /// `demos` may be empty for methods that do not use demonstrations.
-std::unique_ptr<methods::Method> make_method(const config::ExperimentConfig& config, const envs::EnvSpec& spec,
+std::unique_ptr<methods::Method> make_method(const config::ExperimentConfig& config,
+                                             const envs::EnvSpec& spec,
                                              const data::TransitionSplit& demos, uint64_t seed,
                                              const std::string& run_dir);
 

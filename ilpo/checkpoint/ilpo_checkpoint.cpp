@@ -1,8 +1,8 @@
 #include "ilpo/checkpoint/ilpo_checkpoint.h"
 
+#include <unistd.h>
 #include <filesystem>
 #include <system_error>
-#include <unistd.h>
 
 #include <torch/torch.h>
 
@@ -195,8 +195,8 @@ void load_weights(ModuleHolder& module, Reader& r, const std::string& key) {
   try {
     module->load(weights);
   } catch (const c10::Error& e) {
-    throw InputError(r.path + ": '" + key + "' does not match its options: " +
-                     e.what_without_backtrace());
+    throw InputError(r.path + ": '" + key +
+                     "' does not match its options: " + e.what_without_backtrace());
   }
 }
 

@@ -73,7 +73,9 @@ FlatAdam::FlatAdam(std::vector<torch::Tensor> parameters, AdamConfig config)
     denom_ = torch::empty_like(params_);
 }
 
-void FlatAdam::zero_grad() { grads_.zero_(); }
+void FlatAdam::zero_grad() {
+  grads_.zero_();
+}
 
 void FlatAdam::step() {
   torch::NoGradGuard no_grad;

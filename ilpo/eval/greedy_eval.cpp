@@ -26,7 +26,8 @@ GreedyEvalResult summarize_returns(std::vector<double> returns, std::vector<int>
 GreedyEvalResult evaluate_greedy(methods::Method& method, const envs::VectorEnv::Factory& make_env,
                                  const GreedyEvalOptions& options) {
   if (options.episodes < 1)
-    throw InputError("evaluation: episodes must be at least 1, got " + std::to_string(options.episodes));
+    throw InputError("evaluation: episodes must be at least 1, got " +
+                     std::to_string(options.episodes));
   envs::VectorEnvOptions vo;
   vo.num_envs = options.episodes;
   vo.num_threads = options.num_threads;

@@ -17,7 +17,9 @@ class RandomMethod : public Method {
   RandomMethod(int num_actions, uint64_t seed) : num_actions_(num_actions), rng_(seed) {}
   std::string name() const override { return "random"; }
   bool learns_online() const override { return false; }
-  int act_online(const envs::Env&, const envs::Observation&) override { return rng_.uniform_int(num_actions_); }
+  int act_online(const envs::Env&, const envs::Observation&) override {
+    return rng_.uniform_int(num_actions_);
+  }
   void observe_online(const OnlineTransition&) override {}
   void act_greedy(envs::VectorEnv& envs, std::vector<int>& actions) override;
 

@@ -18,9 +18,10 @@ ActionRemapImpl::ActionRemapImpl(const ActionRemapOptions& options) : options_(o
   if (options.latents < 1 || options.num_actions < 1)
     throw InputError("action remap: latents and num_actions must be at least 1");
   encoder = register_module("encoder", make_encoder(options.encoder_options()));
-  fc_latent = register_module("fc_latent", torch::nn::Linear(options.latents, options.latent_embedding));
-  fc1 = register_module("fc1", torch::nn::Linear(options.embedding + options.latent_embedding,
-                                                 options.hidden1));
+  fc_latent =
+      register_module("fc_latent", torch::nn::Linear(options.latents, options.latent_embedding));
+  fc1 = register_module(
+      "fc1", torch::nn::Linear(options.embedding + options.latent_embedding, options.hidden1));
   fc2 = register_module("fc2", torch::nn::Linear(options.hidden1, options.hidden2));
   fc_out = register_module("fc_out", torch::nn::Linear(options.hidden2, options.num_actions));
 }

@@ -33,7 +33,8 @@ struct ActionRemapOptions {
 class ActionRemapImpl : public torch::nn::Module {
  public:
   explicit ActionRemapImpl(const ActionRemapOptions& options);
-  /// Model-coordinate states (B x observation_shape) and latent indices (int64, B) -> logits B x |A|.
+  /// Model-coordinate states (B x observation_shape) and latent indices (int64, B) -> logits B x
+  /// |A|.
   torch::Tensor forward(const torch::Tensor& model_states, const torch::Tensor& latents);
   const ActionRemapOptions& options() const { return options_; }
 

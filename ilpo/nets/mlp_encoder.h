@@ -1,5 +1,6 @@
 #pragma once
-/// The fully connected state embedding of the paper's appendix: FC(hidden) -> lrelu -> FC(embedding).
+/// The fully connected state embedding of the paper's appendix: FC(hidden) -> lrelu ->
+/// FC(embedding).
 
 #include <torch/nn/modules/linear.h>
 

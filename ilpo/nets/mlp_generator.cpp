@@ -10,14 +10,17 @@ MlpGeneratorImpl::MlpGeneratorImpl(const GeneratorOptions& options) : options_(o
   if (options.output_shape.size() != 1 || options.output_shape[0] < 1)
     throw InputError("mlp generator: output_shape must be {D} with D >= 1");
   if (options.latents < 1) throw InputError("mlp generator: latents must be at least 1");
-  fc_latent = register_module("fc_latent", torch::nn::Linear(options.latents, options.latent_embedding));
+  fc_latent =
+      register_module("fc_latent", torch::nn::Linear(options.latents, options.latent_embedding));
   fc_hidden_state =
       register_module("fc_hidden_state", torch::nn::Linear(options.embedding, options.hidden));
   fc_hidden_latent = register_module(
       "fc_hidden_latent",
-      torch::nn::Linear(torch::nn::LinearOptions(options.latent_embedding, options.hidden).bias(false)));
+      torch::nn::Linear(
+          torch::nn::LinearOptions(options.latent_embedding, options.hidden).bias(false)));
   // Initialise both blocks as one Linear over the concatenation would be (bound 1/sqrt(fan_in)).
-  const double bound = 1.0 / std::sqrt(static_cast<double>(options.embedding + options.latent_embedding));
+  const double bound =
+      1.0 / std::sqrt(static_cast<double>(options.embedding + options.latent_embedding));
   torch::NoGradGuard no_grad;
   fc_hidden_state->weight.uniform_(-bound, bound);
   fc_hidden_state->bias.uniform_(-bound, bound);

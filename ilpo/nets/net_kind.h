@@ -10,7 +10,9 @@ namespace ilpo::nets {
 
 enum class NetKind { Mlp, Conv };
 
-inline const char* to_string(NetKind kind) { return kind == NetKind::Mlp ? "mlp" : "conv"; }
+inline const char* to_string(NetKind kind) {
+  return kind == NetKind::Mlp ? "mlp" : "conv";
+}
 
 /// "mlp" or "conv"; throws ilpo::InputError naming both for anything else.
 inline NetKind parse_net_kind(const std::string& name) {

@@ -1,16 +1,18 @@
 // Timing of one step-1 gradient step at CartPole sizes (4 dims, |Z| = 2, batch 32, 1 thread).
 // Hidden: run with `test_core "[.bench]"`. Each variant runs rounds of 1000 steps, interleaved
 // with the others so that load from other processes hits all of them alike; the minimum and the
-// median round are reported, in wall-clock and in this thread's CPU time.
+// median round are reported, in wall-clock and in this thread's CPU time. Run it as the Python
+// reference is run, with OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 in the environment: OpenBLAS
+// sizes its thread pool when it loads, and a pool of two costs these small products 25-50% even
+// after set_torch_threads(1) has told it to use one.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
-#include <dlfcn.h>
 #include <functional>
 
-#include <catch2/catch.hpp>
 #include <torch/torch.h>
+#include <catch2/catch.hpp>
 
 #include "ilpo/common/seeding.h"
 #include "ilpo/methods/ilpo/step1_trainer.h"
@@ -49,10 +51,6 @@ double median(std::vector<double> v) {
 
 TEST_CASE("step-1 gradient step timing at CartPole sizes", "[.bench]") {
   common::set_torch_threads(1);
-  {
-    auto get = (int(*)())dlsym(RTLD_DEFAULT, "openblas_get_num_threads");
-    std::printf("DEBUG openblas threads %d\n", get ? get() : -1);
-  }
   const int64_t batch = 32;
   const torch::Tensor s = torch::randn({4096, 4});
   const torch::Tensor d = 0.1 * torch::randn({4096, 4});
@@ -76,8 +74,14 @@ TEST_CASE("step-1 gradient step timing at CartPole sizes", "[.bench]") {
     plain_adam.step();
   };
   std::vector<Variant> variants{
-      {"ilpo Step1Trainer, split first layer (default)", [&](auto& x, auto& t) { split.step(x, t); }, {}, {}},
-      {"ilpo Step1Trainer, concatenated first layer", [&](auto& x, auto& t) { concat.step(x, t); }, {}, {}},
+      {"ilpo Step1Trainer, split first layer (default)",
+       [&](auto& x, auto& t) { split.step(x, t); },
+       {},
+       {}},
+      {"ilpo Step1Trainer, concatenated first layer",
+       [&](auto& x, auto& t) { concat.step(x, t); },
+       {},
+       {}},
       {"plain LibTorch port of ref_ilpo_step1.py", plain_step, {}, {}},
   };
   const int rounds = 7, steps = 1000;
@@ -96,11 +100,28 @@ TEST_CASE("step-1 gradient step timing at CartPole sizes", "[.bench]") {
           steps);
     }
   }
+  // Whole epochs through Step1Trainer::fit (shuffling and batching included), 32,000 rows.
+  data::Transitions train;
+  train.states = torch::randn({32000, 4});
+  train.next_states = train.states + 0.1 * torch::randn({32000, 4});
+  methods::Step1Options fit_options;
+  fit_options.epochs = 3;
+  methods::Step1Trainer fitter(cartpole_model(true), fit_options);
+  std::vector<double> epoch_us;
+  fitter.fit(train, {}, [&](const methods::Step1EpochStats& e) {
+    epoch_us.push_back(1e6 * e.seconds / static_cast<double>(32000 / 32));
+  });
+  std::printf(
+      "step1 dims=4 latents=2 batch=32 threads=1 %-48s wall us/step min %7.1f median %7.1f\n",
+      "Step1Trainer::fit, per step of an epoch",
+      *std::min_element(epoch_us.begin(), epoch_us.end()), median(epoch_us));
+
   for (const auto& v : variants) {
-    std::printf("step1 dims=4 latents=2 batch=32 threads=1 %-48s wall us/step min %7.1f median %7.1f"
-                " | cpu min %7.1f median %7.1f\n",
-                v.name.c_str(), *std::min_element(v.wall_us.begin(), v.wall_us.end()),
-                median(v.wall_us), *std::min_element(v.cpu_us.begin(), v.cpu_us.end()), median(v.cpu_us));
+    std::printf(
+        "step1 dims=4 latents=2 batch=32 threads=1 %-48s wall us/step min %7.1f median %7.1f"
+        " | cpu min %7.1f median %7.1f\n",
+        v.name.c_str(), *std::min_element(v.wall_us.begin(), v.wall_us.end()), median(v.wall_us),
+        *std::min_element(v.cpu_us.begin(), v.cpu_us.end()), median(v.cpu_us));
     CHECK(median(v.wall_us) > 0.0);
   }
 }

@@ -2,8 +2,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include <catch2/catch.hpp>
 #include <torch/torch.h>
+#include <catch2/catch.hpp>
 
 #include "envs/input_error.h"
 #include "ilpo/checkpoint/ilpo_checkpoint.h"

@@ -11,7 +11,9 @@ using namespace ilpo;
 
 namespace {
 
-int controller(const float* v) { return 3.0f * v[2] + v[3] > 0.0f ? 1 : 0; }
+int controller(const float* v) {
+  return 3.0f * v[2] + v[3] > 0.0f ? 1 : 0;
+}
 
 // A method that plays a fixed rule on every copy and counts its calls.
 class RuleMethod : public methods::Method {
@@ -54,14 +56,16 @@ TEST_CASE("greedy evaluation runs each copy for exactly one seeded episode", "[e
     eval::GreedyEvalOptions o;
     o.episodes = 6;
     o.seed = 100;
-    const auto result = eval::evaluate_greedy(method, [] { return envs::make_env("CartPole-v1"); }, o);
+    const auto result = eval::evaluate_greedy(
+        method, [] { return envs::make_env("CartPole-v1"); }, o);
     REQUIRE(result.episodes == 6);
     REQUIRE(result.returns.size() == 6);
     int longest = 0;
     double sum = 0.0;
     for (int i = 0; i < 6; ++i) {
       int length = 0;
-      const double expected = single_episode_return(100 + static_cast<uint64_t>(i), good, i, length);
+      const double expected =
+          single_episode_return(100 + static_cast<uint64_t>(i), good, i, length);
       INFO("copy " << i << (good ? " (controller)" : " (fixed action)"));
       CHECK(result.returns[static_cast<size_t>(i)] == expected);
       CHECK(result.lengths[static_cast<size_t>(i)] == length);
@@ -82,6 +86,7 @@ TEST_CASE("evaluation statistics and argument checks", "[eval]") {
   RuleMethod method(true);
   eval::GreedyEvalOptions o;
   o.episodes = 0;
-  CHECK_THROWS_AS(eval::evaluate_greedy(method, [] { return envs::make_env("CartPole-v1"); }, o),
+  CHECK_THROWS_AS(eval::evaluate_greedy(
+                      method, [] { return envs::make_env("CartPole-v1"); }, o),
                   InputError);
 }

@@ -2,8 +2,8 @@
 // greedily. A seeded behavioural test with a loose assertion (random play scores about 22).
 #include <cstdio>
 
-#include <catch2/catch.hpp>
 #include <torch/torch.h>
+#include <catch2/catch.hpp>
 
 #include "core_test_utils.h"
 #include "envs/registry.h"
@@ -55,7 +55,9 @@ TEST_CASE("ILPO on CartPole beats random play after a short step 1 and 100 inter
   o.seed = 0;
   std::vector<methods::Metric> metrics;
   const auto curve = run_ilpo(demos, o, 100, 50, 10, &metrics);
-  for (const auto& p : curve) std::printf("ilpo cartpole: %d interactions -> mean return %.1f\n", p.interactions, p.mean_return);
+  for (const auto& p : curve)
+    std::printf("ilpo cartpole: %d interactions -> mean return %.1f\n", p.interactions,
+                p.mean_return);
   for (const auto& m : metrics) std::printf("  %s = %g\n", m.name.c_str(), m.value);
   CHECK(curve.back().mean_return > 150.0);
 }

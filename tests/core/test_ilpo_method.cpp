@@ -1,8 +1,8 @@
 // IlpoMethod through the Method interface: options, exploration, checkpoints, metrics.
 #include <filesystem>
 
-#include <catch2/catch.hpp>
 #include <torch/torch.h>
+#include <catch2/catch.hpp>
 
 #include "core_test_utils.h"
 #include "envs/input_error.h"
@@ -13,7 +13,9 @@ using namespace ilpo;
 
 namespace {
 
-envs::EnvSpec cartpole_spec() { return envs::make_env("CartPole-v1")->spec(); }
+envs::EnvSpec cartpole_spec() {
+  return envs::make_env("CartPole-v1")->spec();
+}
 
 data::TransitionSplit small_split() {
   static const data::TransitionSplit split{test::cartpole_demos(640, 0.25, 1),
@@ -44,11 +46,15 @@ TEST_CASE("IlpoMethod rejects bad options and unreadable observation spaces", "[
     return o;
   };
   const auto spec = cartpole_spec();
-  CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.epsilon = 1.5; }), spec, {}), InputError);
+  CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.epsilon = 1.5; }), spec, {}),
+                  InputError);
   CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.threads = 0; }), spec, {}), InputError);
-  CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.step2_adam.lr = 0; }), spec, {}), InputError);
-  CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.device = "tpu"; }), spec, {}), InputError);
-  CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.latent_actions = -1; }), spec, {}), InputError);
+  CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.step2_adam.lr = 0; }), spec, {}),
+                  InputError);
+  CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.device = "tpu"; }), spec, {}),
+                  InputError);
+  CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.latent_actions = -1; }), spec, {}),
+                  InputError);
   auto image = spec;
   image.observation_space.dtype = envs::ObsDtype::UInt8;
   image.observation_space.shape = {64, 64, 3};
@@ -78,7 +84,8 @@ TEST_CASE("IlpoMethod acts only after train_offline, and explores with probabili
   REQUIRE(batch.size() == 8);
   for (int i = 0; i < 8; ++i) {
     envs::Observation one;
-    one.values.assign(vec.observations().values.begin() + 4 * i, vec.observations().values.begin() + 4 * (i + 1));
+    one.values.assign(vec.observations().values.begin() + 4 * i,
+                      vec.observations().values.begin() + 4 * (i + 1));
     CHECK(greedy.act_online(*env, one) == batch[static_cast<size_t>(i)]);
   }
 
@@ -119,9 +126,11 @@ TEST_CASE("IlpoMethod labels, stores and learns from online transitions", "[ilpo
   CHECK(metric(after, "step2_remap_accuracy") >= 0.0);
 }
 
-TEST_CASE("a saved step 1 is reused by another run and must fit its options", "[ilpo][method][checkpoint]") {
+TEST_CASE("a saved step 1 is reused by another run and must fit its options",
+          "[ilpo][method][checkpoint]") {
   const auto spec = cartpole_spec();
-  const auto dir = std::filesystem::temp_directory_path() / ("ilpo_method_test_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("ilpo_method_test_" + std::to_string(::getpid()));
   const std::string path = (dir / "step1.pt").string();
   methods::IlpoOptions o = quick_options();
   o.normalise = true;
@@ -139,7 +148,8 @@ TEST_CASE("a saved step 1 is reused by another run and must fit its options", "[
   {
     torch::NoGradGuard no_grad;
     const torch::Tensor s = torch::randn({5, 4});
-    CHECK(torch::equal(first.latent_model()->policy_logits(s), second.latent_model()->policy_logits(s)));
+    CHECK(torch::equal(first.latent_model()->policy_logits(s),
+                       second.latent_model()->policy_logits(s)));
   }
   const std::string step2 = (dir / "step2.pt").string();
   second.save_step2(step2);

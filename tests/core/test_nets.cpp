@@ -1,6 +1,6 @@
 // Shapes and functional identities of the networks in ilpo/nets/.
-#include <catch2/catch.hpp>
 #include <torch/torch.h>
+#include <catch2/catch.hpp>
 
 #include "envs/input_error.h"
 #include "ilpo/nets/action_remap.h"
@@ -111,12 +111,15 @@ TEST_CASE("the batched generator equals the paper's per-latent concatenation", "
   const torch::Tensor w_hidden =
       torch::cat({params["fc_hidden_state.weight"], params["fc_hidden_latent.weight"]}, 1);
   for (int64_t z = 0; z < latents; ++z) {
-    const torch::Tensor onehot = torch::one_hot(torch::full({batch}, z, torch::kInt64), latents).to(torch::kFloat32);
-    const torch::Tensor latent = torch::linear(onehot, params["fc_latent.weight"], params["fc_latent.bias"]);
+    const torch::Tensor onehot =
+        torch::one_hot(torch::full({batch}, z, torch::kInt64), latents).to(torch::kFloat32);
+    const torch::Tensor latent =
+        torch::linear(onehot, params["fc_latent.weight"], params["fc_latent.bias"]);
     const torch::Tensor h = torch::leaky_relu(torch::cat({e, latent}, 1), 0.2);
     const torch::Tensor h2 =
         torch::leaky_relu(torch::linear(h, w_hidden, params["fc_hidden_state.bias"]), 0.2);
-    const torch::Tensor expected = torch::linear(h2, params["fc_out.weight"], params["fc_out.bias"]);
+    const torch::Tensor expected =
+        torch::linear(h2, params["fc_out.weight"], params["fc_out.bias"]);
     CHECK(max_abs_diff(a.select(1, z), expected) < 1e-5);
   }
 }

@@ -1,8 +1,8 @@
 // ILPO step 1: the losses, their gradients, the optimiser and learning on a world with known modes.
 #include <cmath>
 
-#include <catch2/catch.hpp>
 #include <torch/torch.h>
+#include <catch2/catch.hpp>
 
 #include "envs/input_error.h"
 #include "ilpo/common/flat_adam.h"
@@ -22,7 +22,8 @@ nets::LatentModel make_model(int64_t dims, int64_t latents, uint64_t seed) {
 }
 
 // The losses written the plain way, as the paper states them (autograd does the gradients).
-methods::Step1Losses reference_losses(const nets::LatentModelOutput& out, const torch::Tensor& target) {
+methods::Step1Losses reference_losses(const nets::LatentModelOutput& out,
+                                      const torch::Tensor& target) {
   const torch::Tensor err = (out.deltas - target.unsqueeze(1)).pow(2).sum(-1);
   const torch::Tensor p = torch::softmax(out.logits, -1);
   const torch::Tensor expectation = (p.unsqueeze(-1) * out.deltas.detach()).sum(1);
@@ -34,11 +35,14 @@ std::map<std::string, torch::Tensor> grads_of(nets::LatentModel& model, const to
   loss.backward();
   std::map<std::string, torch::Tensor> g;
   for (const auto& p : model->named_parameters())
-    g[p.key()] = p.value().grad().defined() ? p.value().grad().clone() : torch::zeros_like(p.value());
+    g[p.key()] =
+        p.value().grad().defined() ? p.value().grad().clone() : torch::zeros_like(p.value());
   return g;
 }
 
-bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+bool starts_with(const std::string& s, const std::string& prefix) {
+  return s.rfind(prefix, 0) == 0;
+}
 
 data::Transitions bimodal_world(int64_t n, double p_up, uint64_t seed) {
   torch::manual_seed(seed);
@@ -66,7 +70,8 @@ TEST_CASE("L_min and L_exp match hand-computed values", "[ilpo][step1]") {
   CHECK(l.l_exp.item<double>() == Approx(0.9375).epsilon(1e-6));
 }
 
-TEST_CASE("the fused losses agree with the plain formulation, values and gradients", "[ilpo][step1]") {
+TEST_CASE("the fused losses agree with the plain formulation, values and gradients",
+          "[ilpo][step1]") {
   nets::LatentModel model = make_model(3, 3, 4);
   const torch::Tensor s = torch::randn({16, 3});
   const torch::Tensor d = torch::randn({16, 3});
@@ -82,7 +87,8 @@ TEST_CASE("the fused losses agree with the plain formulation, values and gradien
     const auto gr = grads_of(model, which == 0 ? ref.l_min : ref.l_exp);
     for (const auto& [name, g] : gr) {
       INFO((which == 0 ? "L_min " : "L_exp ") << name);
-      CHECK((gf.at(name) - g).abs().max().item<double>() <= 1e-5 + 1e-4 * g.abs().max().item<double>());
+      CHECK((gf.at(name) - g).abs().max().item<double>() <=
+            1e-5 + 1e-4 * g.abs().max().item<double>());
     }
   }
 }
@@ -120,8 +126,9 @@ TEST_CASE("FlatAdam follows torch::optim::Adam", "[ilpo][step1]") {
   nets::LatentModel b = make_model(4, 2, 6);
   const common::AdamConfig config{2e-3, 0.5, 0.999, 1e-8};
   common::FlatAdam flat(a->parameters(), config);
-  torch::optim::Adam reference(b->parameters(),
-                               torch::optim::AdamOptions(config.lr).betas({config.beta1, config.beta2}).eps(config.eps));
+  torch::optim::Adam reference(
+      b->parameters(),
+      torch::optim::AdamOptions(config.lr).betas({config.beta1, config.beta2}).eps(config.eps));
   torch::manual_seed(7);
   for (int step = 0; step < 50; ++step) {
     const torch::Tensor s = torch::randn({32, 4}), d = torch::randn({32, 4});
@@ -149,7 +156,8 @@ TEST_CASE("FlatAdam follows torch::optim::Adam", "[ilpo][step1]") {
   CHECK((a->named_parameters()["policy.fc.weight"] - before).abs().sum().item<double>() > 0.0);
 }
 
-TEST_CASE("step 1 finds both modes of a +1/-1 world and their probabilities", "[ilpo][step1][learning]") {
+TEST_CASE("step 1 finds both modes of a +1/-1 world and their probabilities",
+          "[ilpo][step1][learning]") {
   common::set_torch_threads(1);
   const data::Transitions train = bimodal_world(4000, 0.7, 11);
   const data::Transitions val = bimodal_world(1000, 0.7, 12);
@@ -160,7 +168,8 @@ TEST_CASE("step 1 finds both modes of a +1/-1 world and their probabilities", "[
   o.seed = 14;
   methods::Step1Trainer trainer(model, o);
   std::vector<methods::Step1EpochStats> seen;
-  const methods::Step1Summary summary = trainer.fit(train, val, [&](const auto& s) { seen.push_back(s); });
+  const methods::Step1Summary summary =
+      trainer.fit(train, val, [&](const auto& s) { seen.push_back(s); });
   REQUIRE(seen.size() == 12);
   CHECK(seen.back().steps == 12 * (4000 / 32));
   CHECK(summary.val_l_min < 0.02);  // both modes predicted: min over z of the error is ~0
@@ -171,7 +180,8 @@ TEST_CASE("step 1 finds both modes of a +1/-1 world and their probabilities", "[
   const torch::Tensor g = out.deltas.squeeze(-1);  // 50 x 2
   const torch::Tensor up = g.argmax(1);            // which latent moves up, per state
   const torch::Tensor upper = std::get<0>(g.max(1)), lower = std::get<0>(g.min(1));
-  INFO("G upper mean " << upper.mean().item<double>() << ", lower mean " << lower.mean().item<double>());
+  INFO("G upper mean " << upper.mean().item<double>() << ", lower mean "
+                       << lower.mean().item<double>());
   CHECK((upper - 1.0).abs().max().item<double>() < 0.15);
   CHECK((lower + 1.0).abs().max().item<double>() < 0.15);
   // The same latent means "up" everywhere, and π gives it about 0.7.
@@ -201,7 +211,8 @@ TEST_CASE("step 1 is deterministic given its seeds", "[ilpo][step1]") {
 TEST_CASE("normalisation fits and stores the training statistics", "[ilpo][step1]") {
   torch::manual_seed(31);
   data::Transitions train;
-  train.states = torch::randn({320, 2}) * torch::tensor({3.0f, 0.5f}) + torch::tensor({1.0f, -4.0f});
+  train.states =
+      torch::randn({320, 2}) * torch::tensor({3.0f, 0.5f}) + torch::tensor({1.0f, -4.0f});
   train.next_states = train.states + torch::randn({320, 2}) * torch::tensor({0.1f, 2.0f});
   nets::LatentModel model = make_model(2, 2, 32);
   CHECK_FALSE(model->normalizes());

@@ -1,6 +1,6 @@
 // ILPO step 2: closest-latent labels, their diagnostic agreement, and the remapping learner.
-#include <catch2/catch.hpp>
 #include <torch/torch.h>
+#include <catch2/catch.hpp>
 
 #include "ilpo/common/seeding.h"
 #include "ilpo/methods/ilpo/latent_labeling.h"
@@ -49,7 +49,8 @@ TEST_CASE("the closest latent is the one whose predicted next state is nearest",
   CHECK(z.dtype() == torch::kInt64);
   CHECK(z.equal(torch::tensor({0, 1, 0, 0}, torch::kInt64)));
   // The embedding distance runs and returns one label per row in range.
-  const torch::Tensor ze = methods::closest_latents(*model, s, s2, methods::LabelDistance::Embedding);
+  const torch::Tensor ze =
+      methods::closest_latents(*model, s, s2, methods::LabelDistance::Embedding);
   CHECK(ze.sizes() == torch::IntArrayRef({4}));
   CHECK(ze.ge(0).all().item<bool>());
   CHECK(ze.lt(2).all().item<bool>());
@@ -64,11 +65,13 @@ TEST_CASE("label agreement uses the best latent-to-action map", "[ilpo][step2]")
   CHECK(r.agreement == Approx(5.0 / 6.0));
   CHECK(r.latent_to_action == std::vector<int64_t>{2, 0, -1});
   CHECK(r.counts[0 * 3 + 2] == 3);
-  CHECK(methods::label_agreement(torch::empty({0}, torch::kInt64), torch::empty({0}, torch::kInt64), 2, 2)
+  CHECK(methods::label_agreement(torch::empty({0}, torch::kInt64), torch::empty({0}, torch::kInt64),
+                                 2, 2)
             .agreement == 0.0);
 }
 
-TEST_CASE("the remapping learner recovers a permuted latent-to-action map", "[ilpo][step2][learning]") {
+TEST_CASE("the remapping learner recovers a permuted latent-to-action map",
+          "[ilpo][step2][learning]") {
   common::set_torch_threads(1);
   torch::manual_seed(5);
   const std::vector<int64_t> perm{2, 0, 3, 1};
@@ -97,7 +100,8 @@ TEST_CASE("the remapping learner recovers a permuted latent-to-action map", "[il
   const torch::Tensor s = torch::randn({200, 4});
   const torch::Tensor z = torch::randint(0, 4, {200}, torch::kInt64);
   const torch::Tensor expected = torch::tensor(perm, torch::kInt64).index_select(0, z);
-  const double accuracy = remap->forward(s, z).argmax(1).eq(expected).to(torch::kFloat64).mean().item<double>();
+  const double accuracy =
+      remap->forward(s, z).argmax(1).eq(expected).to(torch::kFloat64).mean().item<double>();
   CHECK(accuracy > 0.97);
 }
 

@@ -11,7 +11,9 @@ using namespace ilpo::envs;
 using coinrun::CoinRunEnv;
 
 namespace {
-const CoinRunEnv& as_coinrun(const Env& env) { return dynamic_cast<const CoinRunEnv&>(env); }
+const CoinRunEnv& as_coinrun(const Env& env) {
+  return dynamic_cast<const CoinRunEnv&>(env);
+}
 }  // namespace
 
 TEST_CASE("CoinRun registers its parameters", "[envs][coinrun][registry]") {

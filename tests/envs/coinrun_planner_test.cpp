@@ -77,8 +77,8 @@ TEST_CASE("the planner solves a fixed set of easy and hard levels", "[envs][coin
 }
 
 TEST_CASE("the planner recovers from actions it did not choose", "[envs][coinrun][planner]") {
-  auto env_ptr = make_env("CoinRun", {{"resolution", "64"}, {"start_level", "12"},
-                                      {"num_levels", "1"}});
+  auto env_ptr =
+      make_env("CoinRun", {{"resolution", "64"}, {"start_level", "12"}, {"num_levels", "1"}});
   auto& env = dynamic_cast<CoinRunEnv&>(*env_ptr);
   CoinRunPlanner planner;
   Observation obs = env.reset(0);

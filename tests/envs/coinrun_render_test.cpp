@@ -49,13 +49,13 @@ TEST_CASE("frames have the stated shape, are not blank, and follow the agent",
   CHECK(distinct_colours(first) >= 4);  // background, ground, agent, velocity block at least
   // The camera centres the agent: the centre pixel has the agent's colour.
   const Palette palette = palette_for(level.theme);
-  CHECK(pixel(first, res, res / 2, res / 2 + res / 26) == palette.agent);
+  CHECK(pixel(first, res, res / 2, res / 2 + res / 52) == palette.agent);
 
   // Moving changes the frame; the agent stays in the centre.
   for (int t = 0; t < 8; ++t) step(level, s, move::kRight);
   const std::vector<uint8_t> moved = frame(level, s, res);
   CHECK(moved != first);
-  CHECK(pixel(moved, res, res / 2, res / 2 + res / 26) == palette.agent);
+  CHECK(pixel(moved, res, res / 2, res / 2 + res / 52) == palette.agent);
   // Rendering is a pure function of level and state.
   CHECK(frame(level, s, res) == moved);
 }

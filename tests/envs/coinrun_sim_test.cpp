@@ -75,7 +75,8 @@ TEST_CASE("the agent cannot pass walls", "[envs][coinrun][physics]") {
   CHECK(s.y + kAgentRy <= 4.0f + 1e-5f);
 }
 
-TEST_CASE("horizontal speed mixes towards maxspeed, slower in the air", "[envs][coinrun][physics]") {
+TEST_CASE("horizontal speed mixes towards maxspeed, slower in the air",
+          "[envs][coinrun][physics]") {
   const Level level = empty_level();
   State s = agent_at(level, 5.5f, kGroundY);
   step(level, s, move::kRight);

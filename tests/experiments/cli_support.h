@@ -20,7 +20,8 @@ inline CommandResult run_ilpo(const std::string& args) {
   if (!pipe) return result;
   std::array<char, 4096> buffer;
   size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.output.append(buffer.data(), n);
   const int raw = ::pclose(pipe);
   result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
   return result;
@@ -30,8 +31,9 @@ inline CommandResult run_ilpo(const std::string& args) {
 struct TempDir {
   std::filesystem::path path;
   explicit TempDir(const std::string& tag) {
-    path = std::filesystem::temp_directory_path() /
-           ("ilpo-test-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter()++));
+    path =
+        std::filesystem::temp_directory_path() /
+        ("ilpo-test-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter()++));
     std::filesystem::remove_all(path);
     std::filesystem::create_directories(path);
   }
@@ -43,4 +45,6 @@ struct TempDir {
   }
 };
 
-inline std::string data_file(const std::string& name) { return std::string(ILPO_TEST_DATA_DIR) + "/" + name; }
+inline std::string data_file(const std::string& name) {
+  return std::string(ILPO_TEST_DATA_DIR) + "/" + name;
+}

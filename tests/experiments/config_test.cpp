@@ -13,7 +13,8 @@ using ilpo::InputError;
 using ilpo::config::ConfigTree;
 
 TEST_CASE("a config fills defaults, reads nested keys and applies --set overrides", "[config]") {
-  ConfigTree tree = ConfigTree::load_string("env: {name: Acrobot-v1}\nilpo:\n  epochs: 7\nseeds: [3, 4]\n", "t.yaml");
+  ConfigTree tree = ConfigTree::load_string(
+      "env: {name: Acrobot-v1}\nilpo:\n  epochs: 7\nseeds: [3, 4]\n", "t.yaml");
   CHECK(tree.get_string("env.name") == "Acrobot-v1");
   CHECK(tree.get_int("ilpo.epochs") == 7);
   CHECK(tree.get_int("ilpo.batch_size") == 32);  // default
@@ -46,21 +47,26 @@ TEST_CASE("bad configs give one line naming the file, the key and what was expec
     }
     return std::string("no error");
   };
-  CHECK_THAT(error_of("ilpo: {epoch: 3}"), Catch::Contains("bad.yaml:1") && Catch::Contains("unknown key 'ilpo.epoch'") &&
-                                              Catch::Contains("did you mean 'ilpo.epochs'"));
-  CHECK_THAT(error_of("ilpo:\n  epochs: many\n"), Catch::Contains("bad.yaml:2") && Catch::Contains("expected an integer"));
+  CHECK_THAT(error_of("ilpo: {epoch: 3}"), Catch::Contains("bad.yaml:1") &&
+                                               Catch::Contains("unknown key 'ilpo.epoch'") &&
+                                               Catch::Contains("did you mean 'ilpo.epochs'"));
+  CHECK_THAT(error_of("ilpo:\n  epochs: many\n"),
+             Catch::Contains("bad.yaml:2") && Catch::Contains("expected an integer"));
   CHECK_THAT(error_of("ilpo: {epochs: -1}"), Catch::Contains("outside the allowed range"));
   CHECK_THAT(error_of("seeds: []"), Catch::Contains("seed list is empty"));
   CHECK_THAT(error_of("seeds: [1, -2]"), Catch::Contains("seeds must be integers >= 0"));
   CHECK_THAT(error_of("method: dagger"), Catch::Contains("expected one of"));
-  CHECK_THAT(error_of("env: {name: Pong-v5}"), Catch::Contains("bad.yaml") && Catch::Contains("unknown environment"));
-  CHECK_THAT(error_of("env: {name: CartPole-v1, params: {gravity: 3}}"), Catch::Contains("unknown parameter 'gravity'"));
+  CHECK_THAT(error_of("env: {name: Pong-v5}"),
+             Catch::Contains("bad.yaml") && Catch::Contains("unknown environment"));
+  CHECK_THAT(error_of("env: {name: CartPole-v1, params: {gravity: 3}}"),
+             Catch::Contains("unknown parameter 'gravity'"));
   CHECK_THAT(error_of("demos: {generate: {noise: 1.5}}"), Catch::Contains("demos.generate.noise"));
   CHECK_THAT(error_of("ilpo: [1, 2]"), Catch::Contains("expected a map"));
   CHECK_THAT(error_of("env: {name: CartPole-v1\n"), Catch::Contains("YAML syntax error"));
   CHECK_THAT(error_of("ilpo: {normalize: maybe}"), Catch::Contains("expected true or false"));
   ConfigTree tree;
-  CHECK_THROWS_WITH(tree.apply_override("ilpo.epochz=3"), Catch::Contains("did you mean 'ilpo.epochs'"));
+  CHECK_THROWS_WITH(tree.apply_override("ilpo.epochz=3"),
+                    Catch::Contains("did you mean 'ilpo.epochs'"));
   CHECK_THROWS_WITH(tree.apply_override("seeds"), Catch::Contains("expected key=value"));
 }
 

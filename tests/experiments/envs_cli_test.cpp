@@ -5,8 +5,10 @@
 #include "cli_support.h"
 
 TEST_CASE("ilpo envs verify reports zero mismatches on every golden file", "[cli][envs]") {
-  const auto [env, file] = GENERATE(table<std::string, std::string>({
-      {"CartPole-v1", "cartpole-v1.csv"}, {"Acrobot-v1", "acrobot-v1.csv"}, {"MountainCar-v0", "mountaincar-v0.csv"}}));
+  const auto [env, file] =
+      GENERATE(table<std::string, std::string>({{"CartPole-v1", "cartpole-v1.csv"},
+                                                {"Acrobot-v1", "acrobot-v1.csv"},
+                                                {"MountainCar-v0", "mountaincar-v0.csv"}}));
   const auto r = run_ilpo("envs verify --env " + env + " " + data_file(file));
   INFO(r.output);
   CHECK(r.status == 0);
@@ -24,7 +26,8 @@ TEST_CASE("ilpo envs verify fails on the wrong environment's file", "[cli][envs]
 TEST_CASE("ilpo envs verify gives one clear line and exit 2 on bad input", "[cli][envs]") {
   auto r = run_ilpo("envs verify --env CartPole-v9 " + data_file("cartpole-v1.csv"));
   CHECK(r.status == 2);
-  CHECK_THAT(r.output, Catch::Contains("unknown environment 'CartPole-v9'") && Catch::Contains("CartPole-v1"));
+  CHECK_THAT(r.output, Catch::Contains("unknown environment 'CartPole-v9'") &&
+                           Catch::Contains("CartPole-v1"));
   r = run_ilpo("envs verify --env CartPole-v1 /nonexistent.csv");
   CHECK(r.status == 2);
   CHECK_THAT(r.output, Catch::Contains("/nonexistent.csv"));

@@ -18,13 +18,16 @@ TEST_CASE("ilpo run writes the resolved config, learning curves and summaries", 
   TempDir dir("run");
   const std::string out = dir.str() + "/out";
   // random and expert need no demonstrations; their curves are flat over the same x-axis.
-  const auto r = run_ilpo("run --set method=random --set seeds=[3,4] --set schedule.interactions=100 "
-                          "--set schedule.eval_every=50 --set schedule.eval_episodes=4 --out " + out);
+  const auto r = run_ilpo(
+      "run --set method=random --set seeds=[3,4] --set schedule.interactions=100 "
+      "--set schedule.eval_every=50 --set schedule.eval_episodes=4 --out " +
+      out);
   INFO(r.output);
   REQUIRE(r.status == 0);
   const auto curve = read_lines(out + "/curves.csv");
   REQUIRE(curve.size() == 1 + 2 * 3);  // header + 2 seeds x interactions {0, 50, 100}
-  CHECK(curve[0].rfind("env,method,seed,interactions,return_mean,return_std,episodes,wall_seconds", 0) == 0);
+  CHECK(curve[0].rfind("env,method,seed,interactions,return_mean,return_std,episodes,wall_seconds",
+                       0) == 0);
   CHECK(curve[1].rfind("CartPole-v1,random,3,0,", 0) == 0);
   CHECK(curve[6].rfind("CartPole-v1,random,4,100,", 0) == 0);
   CHECK(read_lines(out + "/summary.csv").size() == 3);
@@ -35,8 +38,10 @@ TEST_CASE("ilpo run writes the resolved config, learning curves and summaries", 
 
 TEST_CASE("the expert method returns the expert's return in the curve", "[run][cli]") {
   TempDir dir("expert");
-  const auto r = run_ilpo("run --set method=expert --set schedule.interactions=0 --set schedule.eval_episodes=5 --out " +
-                          dir.str());
+  const auto r = run_ilpo(
+      "run --set method=expert --set schedule.interactions=0 --set schedule.eval_episodes=5 "
+      "--out " +
+      dir.str());
   INFO(r.output);
   REQUIRE(r.status == 0);
   const auto curve = read_lines(dir.str() + "/curves.csv");

@@ -1,8 +1,8 @@
 #include "ilpo/methods/ilpo/ilpo_method.h"
 
 #include <algorithm>
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 #include <spdlog/spdlog.h>
@@ -36,13 +36,15 @@ void validate(const IlpoOptions& o) {
   check_positive(o.threads >= 1, "threads must be >= 1");
   for (const auto* adam : {&o.step1_adam, &o.step2_adam}) {
     check_positive(adam->lr > 0.0, "Adam lr must be positive");
-    check_positive(adam->beta1 >= 0.0 && adam->beta1 < 1.0 && adam->beta2 >= 0.0 && adam->beta2 < 1.0,
-                   "Adam betas must lie in [0, 1)");
+    check_positive(
+        adam->beta1 >= 0.0 && adam->beta1 < 1.0 && adam->beta2 >= 0.0 && adam->beta2 < 1.0,
+        "Adam betas must lie in [0, 1)");
     check_positive(adam->eps > 0.0, "Adam eps must be positive");
   }
 }
 
-IlpoMethod::IlpoMethod(IlpoOptions options, envs::EnvSpec spec, data::TransitionSplit demonstrations)
+IlpoMethod::IlpoMethod(IlpoOptions options, envs::EnvSpec spec,
+                       data::TransitionSplit demonstrations)
     : options_(std::move(options)),
       spec_(std::move(spec)),
       demos_(std::move(demonstrations)),
@@ -79,11 +81,13 @@ void IlpoMethod::train_offline() {
   if (!options_.step1_checkpoint.empty()) {
     checkpoint::Step1Checkpoint loaded = checkpoint::load_step1(options_.step1_checkpoint, device_);
     const auto& lo = loaded.model->options();
-    if (lo.observation_shape != obs_shape_ || lo.latents != latents_ || lo.kind != options_.net_kind)
+    if (lo.observation_shape != obs_shape_ || lo.latents != latents_ ||
+        lo.kind != options_.net_kind)
       throw InputError(options_.step1_checkpoint + ": step-1 model has " +
                        std::to_string(lo.latents) + " latents of kind " + nets::to_string(lo.kind) +
                        " for a different observation shape or |Z| than this run needs (" +
-                       std::to_string(latents_) + " latents, " + nets::to_string(options_.net_kind) + ")");
+                       std::to_string(latents_) + " latents, " +
+                       nets::to_string(options_.net_kind) + ")");
     if (loaded.summary.normalise != options_.normalise)
       throw InputError(options_.step1_checkpoint + ": step-1 model was trained with normalise=" +
                        (loaded.summary.normalise ? "true" : "false") + ", options say " +
@@ -121,12 +125,14 @@ void IlpoMethod::compute_offline_diagnostics() {
   const torch::Tensor s = val.states.to(device_, torch::kFloat32);
   const torch::Tensor s2 = val.next_states.to(device_, torch::kFloat32);
   const torch::Tensor chosen = model_->policy_logits(model_->to_model_states(s)).argmax(1);
-  const torch::Tensor share = torch::bincount(chosen.cpu(), {}, latents_).max().to(torch::kFloat64) /
-                              static_cast<double>(val.size());
+  const torch::Tensor share =
+      torch::bincount(chosen.cpu(), {}, latents_).max().to(torch::kFloat64) /
+      static_cast<double>(val.size());
   val_policy_top_share_ = share.item<double>();
   if (val.actions.defined() && val.actions.numel() == val.size()) {
     const torch::Tensor labels = closest_latents(*model_, s, s2, options_.label_distance);
-    val_label_agreement_ = label_agreement(labels, val.actions, latents_, spec_.num_actions).agreement;
+    val_label_agreement_ =
+        label_agreement(labels, val.actions, latents_, spec_.num_actions).agreement;
   }
 }
 
@@ -134,7 +140,8 @@ void IlpoMethod::require_trained(const char* what) const {
   if (!trained_) throw std::logic_error(std::string("ilpo: ") + what + " before train_offline");
 }
 
-torch::Tensor IlpoMethod::observations_tensor(const std::vector<float>& values, int64_t rows) const {
+torch::Tensor IlpoMethod::observations_tensor(const std::vector<float>& values,
+                                              int64_t rows) const {
   std::vector<int64_t> shape{rows};
   shape.insert(shape.end(), obs_shape_.begin(), obs_shape_.end());
   return torch::from_blob(const_cast<float*>(values.data()), shape, torch::kFloat32).to(device_);
@@ -154,7 +161,8 @@ int IlpoMethod::act_online(const envs::Env&, const envs::Observation& observatio
     ++explored_;
     return explore_rng_.uniform_int(spec_.num_actions);
   }
-  return static_cast<int>(greedy_actions(observations_tensor(observation.values, 1)).item<int64_t>());
+  return static_cast<int>(
+      greedy_actions(observations_tensor(observation.values, 1)).item<int64_t>());
 }
 
 void IlpoMethod::observe_online(const OnlineTransition& t) {
@@ -174,7 +182,8 @@ void IlpoMethod::observe_online(const OnlineTransition& t) {
 
 void IlpoMethod::act_greedy(envs::VectorEnv& envs, std::vector<int>& actions) {
   require_trained("act_greedy");
-  const torch::Tensor a = greedy_actions(observations_tensor(envs.observations().values, envs.size()));
+  const torch::Tensor a =
+      greedy_actions(observations_tensor(envs.observations().values, envs.size()));
   actions.resize(static_cast<size_t>(envs.size()));
   const int64_t* p = a.data_ptr<int64_t>();
   for (int i = 0; i < envs.size(); ++i) actions[static_cast<size_t>(i)] = static_cast<int>(p[i]);
@@ -207,7 +216,8 @@ std::vector<Metric> IlpoMethod::metrics() const {
     const torch::Tensor z = learner_->latents(), a = learner_->actions();
     agreement = label_agreement(z, a, latents_, spec_.num_actions).agreement;
     top_share = torch::bincount(z, {}, latents_).max().item<double>() / static_cast<double>(rows);
-    const torch::Tensor predicted = remap_.ptr()->forward(learner_->states().to(device_), z.to(device_)).argmax(1).cpu();
+    const torch::Tensor predicted =
+        remap_.ptr()->forward(learner_->states().to(device_), z.to(device_)).argmax(1).cpu();
     accuracy = predicted.eq(a).to(torch::kFloat64).mean().item<double>();
   }
   m.push_back({"step2_label_agreement", agreement});

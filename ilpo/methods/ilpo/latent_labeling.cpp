@@ -8,19 +8,23 @@ torch::Tensor closest_latents(nets::LatentModelImpl& model, const torch::Tensor&
                               const torch::Tensor& raw_next_states, LabelDistance distance) {
   torch::NoGradGuard no_grad;
   const torch::Tensor states = model.to_model_states(raw_states);
-  const torch::Tensor deltas = model.generator->forward(model.encoder->forward(states));  // B x Z x ...
+  const torch::Tensor deltas =
+      model.generator->forward(model.encoder->forward(states));  // B x Z x ...
   if (distance == LabelDistance::State) {
     // ||s' - (s + G)|| in model coordinates is ||Δ_model - G||: the metric L_min assigns by.
     const torch::Tensor target = model.to_model_deltas(raw_next_states - raw_states).flatten(1);
     return (deltas.flatten(2) - target.unsqueeze(1)).square().sum(-1).argmin(1);
   }
   const int64_t batch = raw_states.size(0), z = deltas.size(1);
-  const torch::Tensor predicted = model.predicted_next_states(raw_states, deltas);  // raw B x Z x ...
+  const torch::Tensor predicted =
+      model.predicted_next_states(raw_states, deltas);  // raw B x Z x ...
   std::vector<int64_t> flat_shape{batch * z};
   for (int64_t d = 1; d < raw_states.dim(); ++d) flat_shape.push_back(raw_states.size(d));
   const torch::Tensor predicted_embedding =
-      model.encoder->forward(model.to_model_states(predicted.reshape(flat_shape))).view({batch, z, -1});
-  const torch::Tensor next_embedding = model.encoder->forward(model.to_model_states(raw_next_states));
+      model.encoder->forward(model.to_model_states(predicted.reshape(flat_shape)))
+          .view({batch, z, -1});
+  const torch::Tensor next_embedding =
+      model.encoder->forward(model.to_model_states(raw_next_states));
   return (predicted_embedding - next_embedding.unsqueeze(1)).square().sum(-1).argmin(1);
 }
 

@@ -21,9 +21,9 @@ torch::Tensor closest_latents(nets::LatentModelImpl& model, const torch::Tensor&
 /// latent sent to the action it co-occurs with most often). Diagnostic only: ILPO never trains
 /// on it.
 struct LabelAgreement {
-  double agreement = 0.0;             ///< fraction of rows whose mapped label equals the action
+  double agreement = 0.0;                 ///< fraction of rows whose mapped label equals the action
   std::vector<int64_t> latent_to_action;  ///< the map; -1 for latents that never occur
-  std::vector<int64_t> counts;        ///< latents x actions co-occurrence counts, row-major
+  std::vector<int64_t> counts;            ///< latents x actions co-occurrence counts, row-major
   int64_t rows = 0;
 };
 LabelAgreement label_agreement(const torch::Tensor& latents, const torch::Tensor& actions,

@@ -43,11 +43,12 @@ std::optional<double> RemapLearner::update() {
   shape.insert(shape.end(), state_shape_.begin(), state_shape_.end());
   const torch::Device device = remap_->parameters().front().device();
   const torch::Tensor rows = torch::from_blob(batch_rows_.data(), {batch}, torch::kInt64);
-  const torch::Tensor s = torch::from_blob(states_.data(), shape, torch::kFloat32)
-                              .index_select(0, rows)
-                              .to(device);
-  const torch::Tensor z = torch::from_blob(latents_.data(), {n}, torch::kInt64).index_select(0, rows).to(device);
-  const torch::Tensor a = torch::from_blob(actions_.data(), {n}, torch::kInt64).index_select(0, rows).to(device);
+  const torch::Tensor s =
+      torch::from_blob(states_.data(), shape, torch::kFloat32).index_select(0, rows).to(device);
+  const torch::Tensor z =
+      torch::from_blob(latents_.data(), {n}, torch::kInt64).index_select(0, rows).to(device);
+  const torch::Tensor a =
+      torch::from_blob(actions_.data(), {n}, torch::kInt64).index_select(0, rows).to(device);
   remap_->train();
   const torch::Tensor loss = torch::cross_entropy_loss(remap_->forward(s, z), a);
   optimizer_->zero_grad();

@@ -12,12 +12,12 @@ namespace ilpo::methods {
 
 /// One epoch's numbers: training losses are means over the epoch's batches.
 struct Step1EpochStats {
-  int epoch = 0;  ///< 1-based
+  int epoch = 0;      ///< 1-based
   int64_t steps = 0;  ///< gradient steps so far
   double l_min = 0.0;
   double l_exp = 0.0;
   double val_l_min = std::numeric_limits<double>::quiet_NaN();  ///< NaN without validation data
-  double seconds = 0.0;  ///< wall time of the epoch
+  double seconds = 0.0;                                         ///< wall time of the epoch
 };
 using Step1EpochCallback = std::function<void(const Step1EpochStats&)>;
 

@@ -56,8 +56,8 @@ struct Step1LossFunction : public torch::autograd::Function<Step1LossFunction> {
 }  // namespace
 
 Step1Losses step1_losses(const nets::LatentModelOutput& out, const torch::Tensor& model_deltas) {
-  const auto losses = Step1LossFunction::apply(out.deltas.flatten(2), out.logits,
-                                               model_deltas.flatten(1));
+  const auto losses =
+      Step1LossFunction::apply(out.deltas.flatten(2), out.logits, model_deltas.flatten(1));
   return {losses[0], losses[1]};
 }
 
@@ -101,7 +101,7 @@ Step1Losses Step1Trainer::step(const torch::Tensor& model_states,
                                const torch::Tensor& model_deltas) {
   Step1Losses losses = step1_losses(*model_, model_states, model_deltas);
   optimizer_->zero_grad();
-  (losses.l_min + losses.l_exp).backward();
+  torch::autograd::backward({losses.l_min, losses.l_exp});
   optimizer_->step();
   ++steps_;
   return {losses.l_min.detach(), losses.l_exp.detach()};
@@ -111,8 +111,8 @@ Step1Summary Step1Trainer::fit(const data::Transitions& train, const data::Trans
                                const Step1EpochCallback& on_epoch) {
   const int64_t n = train.size(), batch = options_.batch_size;
   if (n < batch)
-    throw InputError("step 1: " + std::to_string(n) + " training transitions, fewer than one batch (" +
-                     std::to_string(batch) + ")");
+    throw InputError("step 1: " + std::to_string(n) +
+                     " training transitions, fewer than one batch (" + std::to_string(batch) + ")");
   if (options_.normalise) {
     torch::NoGradGuard no_grad;
     model_->fit_normalization(train.states, train.next_states - train.states);
@@ -132,26 +132,28 @@ Step1Summary Step1Trainer::fit(const data::Transitions& train, const data::Trans
     const auto start = std::chrono::steady_clock::now();
     for (int64_t i = n - 1; i > 0; --i)  // Fisher-Yates with the project's portable RNG
       std::swap(order[i], order[rng.uniform_int(static_cast<int>(i + 1))]);
-    const torch::Tensor perm =
-        torch::from_blob(order.data(), {n}, torch::kInt64).to(device, /*non_blocking=*/false, /*copy=*/true);
-    torch::Tensor sum_min = torch::zeros({}, data.states.options());
-    torch::Tensor sum_exp = torch::zeros({}, data.states.options());
+    const torch::Tensor perm = torch::from_blob(order.data(), {n}, torch::kInt64)
+                                   .to(device, /*non_blocking=*/false, /*copy=*/true);
+    // Shuffle the whole epoch once; each batch is then a contiguous slice, not a gather.
+    const torch::Tensor states = data.states.index_select(0, perm);
+    const torch::Tensor deltas = data.deltas.index_select(0, perm);
+    std::vector<torch::Tensor> batch_min, batch_exp;  // summed once per epoch: no per-step sync
+    batch_min.reserve(static_cast<size_t>(batches));
+    batch_exp.reserve(static_cast<size_t>(batches));
     for (int64_t b = 0; b < batches; ++b) {
-      const torch::Tensor idx = perm.narrow(0, b * batch, batch);
       const Step1Losses losses =
-          step(data.states.index_select(0, idx), data.deltas.index_select(0, idx));
-      sum_min.add_(losses.l_min);
-      sum_exp.add_(losses.l_exp);
+          step(states.narrow(0, b * batch, batch), deltas.narrow(0, b * batch, batch));
+      batch_min.push_back(losses.l_min);
+      batch_exp.push_back(losses.l_exp);
     }
     Step1EpochStats stats;
     stats.epoch = epoch;
     stats.steps = steps_;
-    stats.l_min = sum_min.item<double>() / static_cast<double>(batches);
-    stats.l_exp = sum_exp.item<double>() / static_cast<double>(batches);
+    stats.l_min = torch::stack(batch_min).sum().item<double>() / static_cast<double>(batches);
+    stats.l_exp = torch::stack(batch_exp).sum().item<double>() / static_cast<double>(batches);
     if (val.states.defined())
       stats.val_l_min = evaluate_l_min(*model_, val.states, val.deltas, options_.eval_batch_size);
-    stats.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     spdlog::info("ilpo step 1: epoch {}/{} L_min {:.5f} L_exp {:.5f} val L_min {:.5f} ({:.1f} s)",
                  epoch, options_.epochs, stats.l_min, stats.l_exp, stats.val_l_min, stats.seconds);
     history_.push_back(stats);
