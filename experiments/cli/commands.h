@@ -13,6 +13,7 @@ void add_envs_command(CLI::App& app);
 void add_render_command(CLI::App& app);  // `envs render`; after add_envs_command
 void add_bench_command(CLI::App& app);
 void add_run_command(CLI::App& app);
+void add_eval_command(CLI::App& app);
 
 void set_exit_status(int status);
 int exit_status();

@@ -25,4 +25,10 @@ c10::Device parse_device(const std::string& name) {
   throw InputError("device '" + name + "': expected cpu, cuda or cuda:N");
 }
 
+c10::Device resolve_device(const std::string& name) {
+  if (name == "auto")
+    return torch::cuda::is_available() ? c10::Device(c10::kCUDA, 0) : c10::Device(c10::kCPU);
+  return parse_device(name);
+}
+
 }  // namespace ilpo::common

@@ -11,4 +11,8 @@ namespace ilpo::common {
 /// device when this LibTorch build has no CUDA or fewer devices than asked for.
 c10::Device parse_device(const std::string& name);
 
+/// Like parse_device, and also accepts "auto": the first CUDA device when one is usable, else
+/// the CPU.
+c10::Device resolve_device(const std::string& name);
+
 }  // namespace ilpo::common

@@ -7,6 +7,7 @@
 #include "core_test_utils.h"
 #include "envs/input_error.h"
 #include "envs/registry.h"
+#include "ilpo/common/device.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
 
 using namespace ilpo;
@@ -60,6 +61,14 @@ TEST_CASE("IlpoMethod rejects bad options and unreadable observation spaces", "[
   image.observation_space.shape = {64, 64, 3};
   CHECK_THROWS_AS(methods::IlpoMethod(methods::IlpoOptions{}, image, {}), InputError);
   CHECK(methods::parse_label_distance("embedding") == methods::LabelDistance::Embedding);
+  CHECK(common::parse_device("cpu").is_cpu());
+  CHECK_THROWS_AS(common::parse_device("cuda:x"), InputError);
+  if (!torch::cuda::is_available()) {
+    CHECK(common::resolve_device("auto").is_cpu());
+    CHECK_THROWS_AS(common::parse_device("cuda"), InputError);
+  } else {
+    CHECK(common::resolve_device("auto").is_cuda());
+  }
   CHECK_THROWS_AS(methods::parse_label_distance("cosine"), InputError);
 }
 

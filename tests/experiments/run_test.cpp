@@ -48,3 +48,23 @@ TEST_CASE("the expert method returns the expert's return in the curve", "[run][c
   REQUIRE(curve.size() == 2);
   CHECK(curve[1].rfind("CartPole-v1,expert,0,0,500,0,5,", 0) == 0);
 }
+
+TEST_CASE("an ILPO run saves checkpoints that ilpo eval loads and plays", "[run][cli][eval]") {
+  TempDir dir("ilpo");
+  const std::string out = dir.str() + "/out";
+  const auto r = run_ilpo("run --set ilpo.epochs=1 --set demos.generate.steps=2000 --set demos.cache_dir=" + dir.str() +
+                          "/demos --set schedule.interactions=100 --set schedule.eval_episodes=2 --out " + out);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(std::filesystem::exists(out + "/seed_0/ilpo_step1.pt"));
+  CHECK(std::filesystem::exists(out + "/seed_0/ilpo_step2.pt"));
+  const auto e = run_ilpo("eval " + out + "/seed_0 --env CartPole-v1 --episodes 3");
+  INFO(e.output);
+  CHECK(e.status == 0);
+  CHECK_THAT(e.output, Catch::Contains("over 3 episodes"));
+  const auto wrong = run_ilpo("eval " + out + "/seed_0 --env Acrobot-v1 --episodes 3");
+  CHECK(wrong.status == 2);
+  const auto missing = run_ilpo("eval " + dir.str() + "/nothing.pt --env CartPole-v1");
+  CHECK(missing.status == 2);
+  CHECK_THAT(missing.output, Catch::Contains("nothing.pt"));
+}

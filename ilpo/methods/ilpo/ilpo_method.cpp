@@ -1,4 +1,5 @@
 #include "ilpo/methods/ilpo/ilpo_method.h"
+#include "ilpo/methods/ilpo/checkpoint_policy.h"
 
 #include <algorithm>
 #include <cmath>
@@ -48,7 +49,7 @@ IlpoMethod::IlpoMethod(IlpoOptions options, envs::EnvSpec spec,
     : options_(std::move(options)),
       spec_(std::move(spec)),
       demos_(std::move(demonstrations)),
-      device_(common::parse_device(options_.device)),
+      device_(common::resolve_device(options_.device)),
       explore_rng_(envs::derive_seed(options_.seed, kExploreStream)) {
   validate(options_);
   if (spec_.num_actions < 1) throw InputError("ilpo: " + spec_.name + " has no actions");
@@ -148,10 +149,7 @@ torch::Tensor IlpoMethod::observations_tensor(const std::vector<float>& values,
 }
 
 torch::Tensor IlpoMethod::greedy_actions(const torch::Tensor& raw_states) {
-  torch::NoGradGuard no_grad;
-  const torch::Tensor s = model_->to_model_states(raw_states);
-  const torch::Tensor z = model_->policy_logits(s).argmax(1);
-  return remap_->forward(s, z).argmax(1).cpu();
+  return greedy_ilpo_actions(*model_, *remap_, raw_states);
 }
 
 int IlpoMethod::act_online(const envs::Env&, const envs::Observation& observation) {

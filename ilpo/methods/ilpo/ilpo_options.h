@@ -56,7 +56,7 @@ struct IlpoOptions {
   // --- runtime
   int threads = 1;  ///< LibTorch intra-op threads (process-wide setting)
   uint64_t seed = 0;
-  std::string device = "cpu";  ///< "cpu", "cuda" or "cuda:N"
+  std::string device = "cpu";  ///< "cpu", "cuda", "cuda:N" or "auto" (CUDA when usable)
 };
 
 /// Throws ilpo::InputError naming the first field out of range.
