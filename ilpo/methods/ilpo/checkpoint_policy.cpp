@@ -23,7 +23,7 @@ CheckpointPolicy::CheckpointPolicy(const std::string& step2_path, envs::EnvSpec 
   torch::Tensor actions;
   try {
     actions = greedy_ilpo_actions(*checkpoint_.model, *checkpoint_.remap, probe);
-  } catch (const c10::Error&) {
+  } catch (const std::exception&) {  // c10::Error and shape checks of the modules
     throw InputError(step2_path + ": checkpoint does not fit " + spec_.name + "'s observations");
   }
   const auto logits = checkpoint_.remap->forward(checkpoint_.model->to_model_states(probe), actions.to(device_));
