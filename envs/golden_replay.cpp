@@ -135,6 +135,8 @@ ReplayReport replay_reference_csv(Env& env, const std::string& csv_path,
       ++report.reward_mismatches;
       note("reward ours " + std::to_string(result.reward) + " reference " + fields[c_reward]);
     }
+    report.terminations += number(c_terminated) != 0;
+    report.truncations += number(c_truncated) != 0;
     if (result.terminated != (number(c_terminated) != 0) ||
         result.truncated != (number(c_truncated) != 0)) {
       ++report.flag_mismatches;

@@ -22,8 +22,11 @@ struct ReplayReport {
   int64_t state_mismatches = 0;  ///< rows with any state value beyond tolerance
   int64_t observation_mismatches = 0;
   int64_t reward_mismatches = 0;
-  int64_t flag_mismatches = 0;  ///< terminated or truncated differs
-  std::string first_mismatch;   ///< "episode 3 step 17: next_state2 ours ... reference ..."
+  int64_t flag_mismatches = 0;
+  int64_t terminations = 0;  ///< rows whose reference step terminated
+  int64_t truncations =
+      0;  ///< rows whose reference step hit the time limit  ///< terminated or truncated differs
+  std::string first_mismatch;  ///< "episode 3 step 17: next_state2 ours ... reference ..."
   bool ok() const {
     return rows > 0 && state_mismatches == 0 && observation_mismatches == 0 &&
            reward_mismatches == 0 && flag_mismatches == 0;

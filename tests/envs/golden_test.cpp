@@ -33,10 +33,18 @@ TEST_CASE("classic-control envs match Gymnasium's reference trajectories row by 
 }
 
 TEST_CASE("the reference files exercise terminations and truncations", "[envs][golden]") {
-  // Guards the test above against passing on files that never reach an episode's end.
-  auto env = make_env("CartPole-v1");
+  // Guards the row test against passing on files that never reach an episode's end.
+  const auto [env_name, file] = GENERATE(table<std::string, std::string>({
+      {"CartPole-v1", "cartpole-v1.csv"},
+      {"Acrobot-v1", "acrobot-v1.csv"},
+      {"MountainCar-v0", "mountaincar-v0.csv"},
+  }));
+  auto env = make_env(env_name);
   const ReplayReport report =
-      replay_reference_csv(*env, std::string(ILPO_TEST_DATA_DIR) + "/cartpole-v1.csv");
+      replay_reference_csv(*env, std::string(ILPO_TEST_DATA_DIR) + "/" + file);
+  INFO(env_name);
+  CHECK(report.terminations > 0);
+  CHECK(report.truncations > 0);
   CHECK(report.ok());
 }
 
