@@ -21,8 +21,9 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
     const auto env = envs::make_env(c.env.name, c.env.params);  // validates name and parameters
     c.demos.expert = tree.get_string("demos.generate.expert");
     c.demos.path = tree.get_string("demos.path");
-    if (c.demos.path.empty() || c.method == "expert")
-      envs::make_expert(c.demos.expert, env->spec());
+    // The expert must exist when it acts (method expert) or generates demonstrations.
+    const bool generates = c.demos.path.empty() && c.method == "ilpo";
+    if (generates || c.method == "expert") envs::make_expert(c.demos.expert, env->spec());
   } catch (const InputError& e) {
     throw InputError(tree.source() + ": " + e.what());
   }

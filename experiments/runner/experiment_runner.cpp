@@ -1,5 +1,6 @@
 #include "experiments/runner/experiment_runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 
@@ -140,7 +141,10 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
   {
     methods::RandomMethod random(spec.num_actions, envs::derive_seed(0, kReference));
     result.random_return = reference_return(random, make, envs::derive_seed(0, kReference));
-    if (!expert_return_known && !envs::expert_names(spec.name).empty()) {
+    const auto experts = envs::expert_names(spec.name);
+    const bool expert_exists =
+        std::find(experts.begin(), experts.end(), config.demos.expert) != experts.end();
+    if (!expert_return_known && expert_exists) {
       methods::ExpertMethod expert(config.demos.expert, spec);
       expert_return = reference_return(expert, make, envs::derive_seed(0, kReference));
     }
