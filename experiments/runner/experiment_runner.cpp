@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <limits>
 
 #include <spdlog/spdlog.h>
 
@@ -115,7 +116,8 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
 
   // Load demonstrations before writing anything, so a bad dataset leaves no results behind.
   data::TransitionSplit demos;
-  double expert_return = 0.0;
+  // NaN until known: an env without an expert has no expert return to compare with.
+  double expert_return = std::numeric_limits<double>::quiet_NaN();
   bool expert_return_known = false;
   if (method_uses_demonstrations(config.method)) {
     const std::string dataset_dir = resolve_demonstrations(config);

@@ -17,7 +17,7 @@ namespace ilpo::runner {
 struct ExperimentResult {
   std::vector<CurveRow> rows;
   std::vector<RunSummary> summaries;
-  double expert_return = 0.0;
+  double expert_return = 0.0;  ///< NaN when the env has no expert to measure
   double random_return = 0.0;
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 namespace ilpo::runner {
@@ -15,7 +16,9 @@ std::string number(double v) {
 }
 double score(double r, double expert, double random) {
   const double span = expert - random;
-  return std::fabs(span) < 1e-12 ? 0.0 : (r - random) / span;
+  if (std::isnan(expert) || std::fabs(span) < 1e-12)
+    return std::numeric_limits<double>::quiet_NaN();
+  return (r - random) / span;
 }
 }  // namespace
 
@@ -78,8 +81,13 @@ std::string to_csv(const std::vector<RunSummary>& summaries) {
 std::string describe(const RunSummary& s) {
   std::ostringstream out;
   out << s.env << " " << s.method << " seed " << s.seed << ": final return "
-      << number(s.final_return) << " (score " << number(std::round(s.final_score * 1000) / 1000)
-      << "), best " << number(s.best_return) << ", expert's return " << number(s.expert_return);
+      << number(s.final_return);
+  if (std::isnan(s.expert_return)) {
+    out << ", best " << number(s.best_return) << " (no expert return to compare with)";
+    return out.str();
+  }
+  out << " (score " << number(std::round(s.final_score * 1000) / 1000) << "), best "
+      << number(s.best_return) << ", expert's return " << number(s.expert_return);
   if (s.interactions_to_expert >= 0)
     out << " reached after " << s.interactions_to_expert << " interactions";
   else

@@ -35,7 +35,7 @@ struct RunSummary {
   double best_return = 0.0;
   /// First evaluation at or above the expert's return; -1 when never.
   int64_t interactions_to_expert = -1;
-  double expert_return = 0.0;
+  double expert_return = 0.0;  ///< NaN when unknown: then no reach and no score
   double random_return = 0.0;
   double final_score = 0.0;  ///< (R - R_random) / (R_expert - R_random)
 };

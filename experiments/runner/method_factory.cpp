@@ -27,7 +27,8 @@ std::unique_ptr<methods::Method> make_method(const config::ExperimentConfig& con
     if (config.share_step1 && options.step1_checkpoint.empty() && seed != config.seeds.front()) {
       // Reuse the first seed's step 1 (saved by its run) for every later seed's step 2.
       const auto first = std::filesystem::path(run_dir).parent_path() /
-                         ("seed_" + std::to_string(config.seeds.front())) / methods::IlpoMethod::kStep1CheckpointFile;
+                         ("seed_" + std::to_string(config.seeds.front())) /
+                         methods::IlpoMethod::kStep1CheckpointFile;
       options.step1_checkpoint = first.string();
     }
     return std::make_unique<methods::IlpoMethod>(options, spec, demos);

@@ -52,8 +52,9 @@ TEST_CASE("the expert method returns the expert's return in the curve", "[run][c
 TEST_CASE("an ILPO run saves checkpoints that ilpo eval loads and plays", "[run][cli][eval]") {
   TempDir dir("ilpo");
   const std::string out = dir.str() + "/out";
-  const auto r = run_ilpo("run --set ilpo.epochs=1 --set demos.generate.steps=2000 --set demos.cache_dir=" + dir.str() +
-                          "/demos --set schedule.interactions=100 --set schedule.eval_episodes=2 --out " + out);
+  const auto r = run_ilpo(
+      "run --set ilpo.epochs=1 --set demos.generate.steps=2000 --set demos.cache_dir=" + dir.str() +
+      "/demos --set schedule.interactions=100 --set schedule.eval_episodes=2 --out " + out);
   INFO(r.output);
   REQUIRE(r.status == 0);
   CHECK(std::filesystem::exists(out + "/seed_0/ilpo_step1.pt"));
@@ -67,4 +68,19 @@ TEST_CASE("an ILPO run saves checkpoints that ilpo eval loads and plays", "[run]
   const auto missing = run_ilpo("eval " + dir.str() + "/nothing.pt --env CartPole-v1");
   CHECK(missing.status == 2);
   CHECK_THAT(missing.output, Catch::Contains("nothing.pt"));
+}
+
+TEST_CASE("an env without the named expert gets no score and no expert claim", "[run][cli]") {
+  TempDir dir("noexpert");
+  const auto r = run_ilpo(
+      "run --set env.name=CoinRun --set env.params.resolution=64 --set method=random "
+      "--set schedule.interactions=0 --set schedule.eval_episodes=2 --out " +
+      dir.str());
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, Catch::Contains("no expert return to compare with"));
+  CHECK_THAT(r.output, !Catch::Contains("reached after"));
+  const auto summary = read_lines(dir.str() + "/summary.csv");
+  REQUIRE(summary.size() == 2);
+  CHECK(summary[1].find(",-1,nan,") != std::string::npos);  // interactions_to_expert, expert_return
 }
