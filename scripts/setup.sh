@@ -15,6 +15,7 @@ packages=(
   nlohmann-json3-dev catch2
   python3 python3-numpy python3-h5py python3-matplotlib  # interop tests and plots
   python3-torch                 # the PyTorch reference of scripts/bench_compare.sh
+  slurm-wlm munge               # a local single-node Slurm for `ilpo sweep --slurm` (tests)
 )
 
 missing=()
