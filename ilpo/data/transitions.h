@@ -4,6 +4,7 @@
 #include <torch/torch.h>
 
 #include "ilpo/data/demo_dataset.h"
+#include "ilpo/data/episode_split.h"
 
 namespace ilpo::data {
 
@@ -23,22 +24,13 @@ struct TransitionSplit {
   Transitions validation;
 };
 
-struct SplitOptions {
-  /// Of the episodes (at least one episode when there are two or more and the fraction is > 0).
-  double validation_fraction = 0.1;
-  uint64_t seed = 0;  ///< which episodes go to validation
-};
-
 /// All transitions of the dataset, in episode order.
 Transitions to_transitions(const DemoDataset& dataset);
 /// Transitions of the chosen episodes only, in the given order (std::out_of_range for an index
 /// that is not an episode). Row t of episode e is (obs_t, obs_{t+1}, action_t, reward_t).
 Transitions to_transitions(const DemoDataset& dataset, const std::vector<int64_t>& episode_indices);
-/// Shuffles the episode indices with `seed` (Fisher-Yates driven by envs::Rng, so the split is
-/// the same on every platform and torch's generator is untouched) and takes the first
-/// round(fraction * episodes) of them, clamped to [1, episodes - 1], for validation; a fraction
-/// of 0 or a single episode gives an empty validation set. Each part lists its episodes in
-/// ascending order. Throws ilpo::InputError for a fraction outside [0, 1).
+/// The transitions of split_episode_indices(episodes, options)'s two parts (see episode_split.h),
+/// each in ascending episode order. Throws ilpo::InputError for a fraction outside [0, 1).
 TransitionSplit split_by_episode(const DemoDataset& dataset, const SplitOptions& options);
 
 }  // namespace ilpo::data

@@ -8,6 +8,7 @@
 
 #include "envs/input_error.h"
 #include "envs/random.h"
+#include "ilpo/data/image_frames.h"
 #include "ilpo/data/transitions.h"
 
 namespace ilpo::data {
@@ -66,21 +67,20 @@ Transitions to_transitions(const DemoDataset& dataset,
     return out;
   }
 
-  // Images: gather the HWC frames as uint8, then one converting copy into N x C x H x W floats.
-  torch::Tensor s8 = torch::empty(shape, torch::kUInt8);
-  torch::Tensor n8 = torch::empty(shape, torch::kUInt8);
-  uint8_t* s = s8.data_ptr<uint8_t>();
-  uint8_t* n = n8.data_ptr<uint8_t>();
+  // Images: decode each episode's HWC uint8 frames straight into N x C x H x W floats in [0, 1].
+  const std::vector<int64_t> chw{total, space.shape[2], space.shape[0], space.shape[1]};
+  out.states = torch::empty(chw, torch::kFloat32);
+  out.next_states = torch::empty(chw, torch::kFloat32);
+  const FrameShape frame{space.shape[0], space.shape[1], space.shape[2]};
+  float* s = out.states.data_ptr<float>();
+  float* n = out.next_states.data_ptr<float>();
   for (int64_t i : episode_indices) {
     const Episode& ep = episodes[static_cast<size_t>(i)];
-    copy_rows(ep.pixels, width, 0, ep.length(), s);
-    copy_rows(ep.pixels, width, 1, ep.length(), n);
+    hwc_to_chw_unit(ep.pixels.data(), ep.length(), frame, s);
+    hwc_to_chw_unit(ep.pixels.data() + width, ep.length(), frame, n);
     s += ep.length() * width;
     n += ep.length() * width;
   }
-  const std::vector<int64_t> chw{total, space.shape[2], space.shape[0], space.shape[1]};
-  out.states = torch::empty(chw, torch::kFloat32).copy_(s8.permute({0, 3, 1, 2})).div_(255.0);
-  out.next_states = torch::empty(chw, torch::kFloat32).copy_(n8.permute({0, 3, 1, 2})).div_(255.0);
   return out;
 }
 
@@ -91,29 +91,9 @@ Transitions to_transitions(const DemoDataset& dataset) {
 }
 
 TransitionSplit split_by_episode(const DemoDataset& dataset, const SplitOptions& options) {
-  if (!(options.validation_fraction >= 0.0 && options.validation_fraction < 1.0))
-    throw InputError("validation_fraction must lie in [0, 1), got " +
-                     std::to_string(options.validation_fraction));
-  const auto n = static_cast<int64_t>(dataset.episodes().size());
-  int64_t n_val = 0;
-  if (options.validation_fraction > 0.0 && n >= 2)
-    n_val = std::clamp<int64_t>(std::llround(options.validation_fraction * static_cast<double>(n)),
-                                1, n - 1);
-
-  // Fisher-Yates with the project's own RNG, so the split is the same on every platform and
-  // does not touch torch's global generator.
-  std::vector<int64_t> order(static_cast<size_t>(n));
-  std::iota(order.begin(), order.end(), 0);
-  envs::Rng rng(options.seed);
-  for (int64_t i = n - 1; i > 0; --i)
-    std::swap(order[static_cast<size_t>(i)],
-              order[static_cast<size_t>(rng.uniform_int(static_cast<int>(i + 1)))]);
-
-  std::vector<int64_t> validation(order.begin(), order.begin() + n_val);
-  std::vector<int64_t> train(order.begin() + n_val, order.end());
-  std::sort(validation.begin(), validation.end());
-  std::sort(train.begin(), train.end());
-  return {to_transitions(dataset, train), to_transitions(dataset, validation)};
+  const EpisodeSplit split =
+      split_episode_indices(static_cast<int64_t>(dataset.episodes().size()), options);
+  return {to_transitions(dataset, split.train), to_transitions(dataset, split.validation)};
 }
 
 }  // namespace ilpo::data

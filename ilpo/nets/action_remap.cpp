@@ -5,13 +5,7 @@
 namespace ilpo::nets {
 
 EncoderOptions ActionRemapOptions::encoder_options() const {
-  EncoderOptions o;
-  o.kind = kind;
-  o.input_shape = observation_shape;
-  o.hidden = encoder_hidden;
-  o.embedding = embedding;
-  o.leak = leak;
-  return o;
+  return make_encoder_options(kind, observation_shape, encoder_hidden, embedding, leak);
 }
 
 ActionRemapImpl::ActionRemapImpl(const ActionRemapOptions& options) : options_(options) {
@@ -21,7 +15,8 @@ ActionRemapImpl::ActionRemapImpl(const ActionRemapOptions& options) : options_(o
   fc_latent =
       register_module("fc_latent", torch::nn::Linear(options.latents, options.latent_embedding));
   fc1 = register_module(
-      "fc1", torch::nn::Linear(options.embedding + options.latent_embedding, options.hidden1));
+      "fc1",
+      torch::nn::Linear(encoder->embedding_size() + options.latent_embedding, options.hidden1));
   fc2 = register_module("fc2", torch::nn::Linear(options.hidden1, options.hidden2));
   fc_out = register_module("fc_out", torch::nn::Linear(options.hidden2, options.num_actions));
 }

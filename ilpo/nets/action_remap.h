@@ -1,7 +1,8 @@
 #pragma once
 /// Step 2's action remapping network π_ξ(a | z, E_a(s)), with its own state embedding E_a (same
 /// shape as E_p, any encoder variant): one-hot z -> FC(latent_embedding), concatenated with
-/// E_a(s), lrelu, FC(hidden1) -> lrelu -> FC(hidden2) -> FC(|A|). Returns logits.
+/// E_a(s), lrelu, FC(hidden1) -> lrelu -> FC(hidden2) -> FC(|A|). Returns logits. With a conv
+/// E_a the paper's head is FC64 -> lrelu -> FC64 -> FC|A| (hidden1 = hidden2 = 64).
 
 #include <cstdint>
 #include <vector>
@@ -17,11 +18,11 @@ namespace ilpo::nets {
 
 struct ActionRemapOptions {
   NetKind kind = NetKind::Mlp;             ///< variant of E_a
-  std::vector<int64_t> observation_shape;  ///< {D} for vectors
+  std::vector<int64_t> observation_shape;  ///< {D} for vectors, {C, H, W} for images
   int64_t latents = 2;                     ///< |Z|
   int64_t num_actions = 2;                 ///< |A|
-  int64_t encoder_hidden = 128;            ///< E_a: FC(encoder_hidden) -> lrelu -> FC(embedding)
-  int64_t embedding = 256;
+  int64_t encoder_hidden = 128;  ///< mlp E_a: FC(encoder_hidden) -> lrelu -> FC(embedding)
+  int64_t embedding = 256;       ///< mlp only; a conv E_a's size follows from the image
   int64_t latent_embedding = 256;
   int64_t hidden1 = 64;
   int64_t hidden2 = 32;

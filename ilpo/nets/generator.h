@@ -1,5 +1,5 @@
 #pragma once
-/// The generator G(E(s), z) of step 1, behind an interface that the MLP and the (later)
+/// The generator G(E(s), z) of step 1, behind an interface that the MLP and the
 /// deconvolutional variants implement. It predicts the change Δ = s' - s for every latent action
 /// at once.
 
@@ -20,8 +20,11 @@ struct GeneratorOptions {
   int64_t latents = 2;                ///< |Z|
   int64_t latent_embedding = 256;     ///< width of the one-hot latent's FC layer
   int64_t hidden = 128;               ///< MLP: width of the decoder's hidden layer
-  std::vector<int64_t> output_shape;  ///< shape of one Δ: {D} for vectors
+  std::vector<int64_t> output_shape;  ///< shape of one Δ: {D} for vectors, {C, H, W} for images
   double leak = 0.2;
+  /// Conv: the encoder's conv_channels (empty: the default stack), from which the generator
+  /// takes the embedding's C x h x w shape and mirrors its widths back up.
+  std::vector<int64_t> conv_channels;
   /// MLP: compute the first decoder layer as W_e·lrelu(E) + W_z·lrelu(latent) broadcast over
   /// B x Z instead of materialising the B x Z x (E + latent) concatenation. Same parameters and
   /// the same function; only the speed differs.
@@ -36,8 +39,8 @@ class GeneratorImpl : public torch::nn::Module {
 };
 TORCH_MODULE(Generator);
 
-/// The generator variant `options.kind` selects. Throws ilpo::InputError for a variant that is
-/// not implemented (conv, for now) or for an output shape it cannot produce.
+/// The generator variant `options.kind` selects. Throws ilpo::InputError for an output shape the
+/// variant cannot produce.
 Generator make_generator(const GeneratorOptions& options);
 
 }  // namespace ilpo::nets

@@ -11,13 +11,7 @@ int64_t LatentModelOptions::observation_size() const {
 }
 
 EncoderOptions LatentModelOptions::encoder_options() const {
-  EncoderOptions o;
-  o.kind = kind;
-  o.input_shape = observation_shape;
-  o.hidden = encoder_hidden;
-  o.embedding = embedding;
-  o.leak = leak;
-  return o;
+  return make_encoder_options(kind, observation_shape, encoder_hidden, embedding, leak);
 }
 
 GeneratorOptions LatentModelOptions::generator_options() const {
@@ -44,8 +38,14 @@ LatentPolicyHeadOptions LatentModelOptions::policy_options() const {
 LatentModelImpl::LatentModelImpl(const LatentModelOptions& options) : options_(options) {
   if (options.observation_shape.empty()) throw InputError("latent model: empty observation_shape");
   encoder = register_module("encoder", make_encoder(options.encoder_options()));
-  generator = register_module("generator", make_generator(options.generator_options()));
-  policy = register_module("policy", LatentPolicyHead(options.policy_options()));
+  // The heads read the embedding the encoder actually makes (a conv encoder's size follows from
+  // the image, not from options.embedding).
+  GeneratorOptions generator_options = options.generator_options();
+  generator_options.embedding = encoder->embedding_size();
+  generator = register_module("generator", make_generator(generator_options));
+  LatentPolicyHeadOptions policy_options = options.policy_options();
+  policy_options.embedding = encoder->embedding_size();
+  policy = register_module("policy", LatentPolicyHead(policy_options));
   StandardizerOptions norm;
   norm.size = options.observation_size();
   state_norm = register_module("state_norm", Standardizer(norm));

@@ -23,12 +23,12 @@ namespace ilpo::nets {
 
 struct LatentModelOptions {
   NetKind kind = NetKind::Mlp;
-  std::vector<int64_t> observation_shape;  ///< {D} for vectors
+  std::vector<int64_t> observation_shape;  ///< {D} for vectors, {C, H, W} for images
   int64_t latents = 2;                     ///< |Z|
-  int64_t encoder_hidden = 128;            ///< E_p: FC(encoder_hidden) -> lrelu -> FC(embedding)
-  int64_t embedding = 256;
-  int64_t latent_embedding = 256;  ///< G: one-hot z -> FC(latent_embedding)
-  int64_t decoder_hidden = 128;    ///< G: FC(decoder_hidden) -> lrelu -> FC(D)
+  int64_t encoder_hidden = 128;    ///< mlp E_p: FC(encoder_hidden) -> lrelu -> FC(embedding)
+  int64_t embedding = 256;         ///< mlp only; conv E_p uses the paper's stack for the image
+  int64_t latent_embedding = 256;  ///< G: one-hot z -> FC(latent_embedding) (paper, images: 120)
+  int64_t decoder_hidden = 128;    ///< mlp G: FC(decoder_hidden) -> lrelu -> FC(D)
   double leak = 0.2;
   bool split_first_layer = true;  ///< see GeneratorOptions::split_first_layer
 

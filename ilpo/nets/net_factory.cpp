@@ -1,6 +1,8 @@
 // The variant-selecting factories declared in encoder.h and generator.h.
 #include <torch/torch.h>
 
+#include "ilpo/nets/conv_encoder.h"
+#include "ilpo/nets/conv_generator.h"
 #include "ilpo/nets/encoder.h"
 #include "ilpo/nets/generator.h"
 #include "ilpo/nets/mlp_encoder.h"
@@ -8,14 +10,25 @@
 
 namespace ilpo::nets {
 
+EncoderOptions make_encoder_options(NetKind kind, std::vector<int64_t> input_shape, int64_t hidden,
+                                    int64_t embedding, double leak) {
+  EncoderOptions o;
+  o.kind = kind;
+  o.input_shape = std::move(input_shape);
+  o.hidden = hidden;
+  o.embedding = embedding;
+  o.leak = leak;
+  return o;
+}
+
 Encoder make_encoder(const EncoderOptions& options) {
   switch (options.kind) {
     case NetKind::Mlp:
       return Encoder(std::shared_ptr<EncoderImpl>(std::make_shared<MlpEncoderImpl>(options)));
     case NetKind::Conv:
-      break;
+      return Encoder(std::shared_ptr<EncoderImpl>(std::make_shared<ConvEncoderImpl>(options)));
   }
-  throw InputError("encoder kind 'conv' is not implemented yet (use mlp)");
+  throw InputError("encoder: unknown network kind");
 }
 
 Generator make_generator(const GeneratorOptions& options) {
@@ -23,9 +36,10 @@ Generator make_generator(const GeneratorOptions& options) {
     case NetKind::Mlp:
       return Generator(std::shared_ptr<GeneratorImpl>(std::make_shared<MlpGeneratorImpl>(options)));
     case NetKind::Conv:
-      break;
+      return Generator(
+          std::shared_ptr<GeneratorImpl>(std::make_shared<ConvGeneratorImpl>(options)));
   }
-  throw InputError("generator kind 'conv' is not implemented yet (use mlp)");
+  throw InputError("generator: unknown network kind");
 }
 
 }  // namespace ilpo::nets

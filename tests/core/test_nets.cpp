@@ -145,20 +145,16 @@ TEST_CASE("the action remap equals its one-hot formulation", "[nets]") {
   CHECK(max_abs_diff(remap->forward(s, z), expected) < 1e-5);
 }
 
-TEST_CASE("the conv variant is rejected until it exists", "[nets]") {
-  nets::EncoderOptions eo;
-  eo.kind = nets::NetKind::Conv;
-  eo.input_shape = {3, 64, 64};
-  CHECK_THROWS_AS(nets::make_encoder(eo), InputError);
-  nets::GeneratorOptions go;
-  go.kind = nets::NetKind::Conv;
-  go.output_shape = {3, 64, 64};
-  CHECK_THROWS_AS(nets::make_generator(go), InputError);
+TEST_CASE("network kinds parse, and each variant rejects the other's observations", "[nets]") {
   CHECK(nets::parse_net_kind("conv") == nets::NetKind::Conv);
   CHECK_THROWS_AS(nets::parse_net_kind("resnet"), InputError);
   nets::EncoderOptions image_mlp;
   image_mlp.input_shape = {3, 64, 64};
   CHECK_THROWS_AS(nets::make_encoder(image_mlp), InputError);
+  nets::EncoderOptions vector_conv;
+  vector_conv.kind = nets::NetKind::Conv;
+  vector_conv.input_shape = {4};
+  CHECK_THROWS_AS(nets::make_encoder(vector_conv), InputError);
 }
 
 TEST_CASE("the standardizer is the identity until fitted and inverts exactly", "[nets]") {

@@ -12,6 +12,8 @@
 #include "ilpo/checkpoint/ilpo_checkpoint.h"
 #include "ilpo/common/device.h"
 #include "ilpo/common/seeding.h"
+#include "ilpo/data/image_batch_stream.h"
+#include "ilpo/data/image_frames.h"
 #include "ilpo/methods/ilpo/latent_labeling.h"
 
 namespace ilpo::methods {
@@ -21,6 +23,13 @@ constexpr size_t kLossWindow = 50;  // step2_loss is the mean of the last this m
 
 // Streams of envs::derive_seed(seed, stream) that ILPO draws from (the runner uses others).
 constexpr uint64_t kShuffleStream = 101, kExploreStream = 102, kReplayStream = 103;
+
+// Rows per forward pass of the offline diagnostics: image labelling encodes B x Z predicted
+// frames at once, so whole validation sets would not fit in memory.
+constexpr int64_t kDiagnosticChunk = 256;
+
+// The paper's image networks: one-hot z -> FC120, and π_ξ's head FC64 -> lrelu -> FC64 -> FC|A|.
+constexpr int64_t kConvLatentEmbedding = 120, kConvRemapHidden = 64;
 
 void check_positive(bool ok, const std::string& what) {
   if (!ok) throw InputError("ilpo: " + what);
@@ -53,11 +62,19 @@ IlpoMethod::IlpoMethod(IlpoOptions options, envs::EnvSpec spec,
       explore_rng_(envs::derive_seed(options_.seed, kExploreStream)) {
   validate(options_);
   if (spec_.num_actions < 1) throw InputError("ilpo: " + spec_.name + " has no actions");
-  if (options_.net_kind == nets::NetKind::Mlp &&
-      spec_.observation_space.dtype != envs::ObsDtype::Float32)
-    throw InputError("ilpo: " + spec_.name + " observes images; the mlp networks read vectors");
+  images_ = spec_.observation_space.dtype == envs::ObsDtype::UInt8;
+  if (options_.net_kind == nets::NetKind::Mlp && images_)
+    throw InputError("ilpo: " + spec_.name + " observes images; the mlp networks read vectors " +
+                     "(use ilpo.net: conv)");
+  if (options_.net_kind == nets::NetKind::Conv && !images_)
+    throw InputError("ilpo: " + spec_.name + " observes vectors; the conv networks read images " +
+                     "(use ilpo.net: mlp)");
+  if (images_ && options_.normalise)
+    throw InputError("ilpo: normalise is for vector observations (images are scaled to [0, 1])");
+  options_.label_distance = resolve_label_distance(options_.label_distance, images_);
   latents_ = options_.latent_actions > 0 ? options_.latent_actions : spec_.num_actions;
   obs_shape_ = spec_.observation_space.shape;
+  if (images_) obs_shape_ = {obs_shape_.at(2), obs_shape_.at(0), obs_shape_.at(1)};
   common::set_torch_threads(options_.threads);
   common::seed_torch(options_.seed);
 
@@ -65,6 +82,7 @@ IlpoMethod::IlpoMethod(IlpoOptions options, envs::EnvSpec spec,
   model_options.kind = options_.net_kind;
   model_options.observation_shape = obs_shape_;
   model_options.latents = latents_;
+  if (images_) model_options.latent_embedding = kConvLatentEmbedding;
   model_ = nets::LatentModel(model_options);
   model_->to(device_);
 
@@ -73,6 +91,10 @@ IlpoMethod::IlpoMethod(IlpoOptions options, envs::EnvSpec spec,
   remap_options.observation_shape = obs_shape_;
   remap_options.latents = latents_;
   remap_options.num_actions = spec_.num_actions;
+  if (images_) {
+    remap_options.latent_embedding = kConvLatentEmbedding;
+    remap_options.hidden1 = remap_options.hidden2 = kConvRemapHidden;
+  }
   remap_ = nets::ActionRemap(remap_options);
   remap_->to(device_);
 }
@@ -105,7 +127,21 @@ void IlpoMethod::train_offline() {
     s1.normalise = options_.normalise;
     s1.seed = envs::derive_seed(options_.seed, kShuffleStream);
     Step1Trainer trainer(model_, s1);
-    step1_summary_ = trainer.fit(demos_.train, demos_.validation, epoch_callback_);
+    if (!stream_dir_.empty()) {
+      data::ImageBatchStreamOptions so;
+      so.dataset_dir = stream_dir_;
+      so.episodes = stream_episodes_;
+      so.batch_size = s1.batch_size;
+      so.epochs = s1.epochs;
+      so.seed = s1.seed;
+      data::ImageBatchStream stream(so);
+      spdlog::info("ilpo step 1: streaming {} transitions from {} (at most {:.0f} MB buffered)",
+                   stream.transitions(), stream_dir_,
+                   static_cast<double>(stream.memory_bound_bytes()) / 1e6);
+      step1_summary_ = trainer.fit(stream, demos_.validation, epoch_callback_);
+    } else {
+      step1_summary_ = trainer.fit(demos_.train, demos_.validation, epoch_callback_);
+    }
     step1_summary_.seed = options_.seed;
     step1_history_ = trainer.history();
   }
@@ -123,29 +159,45 @@ void IlpoMethod::compute_offline_diagnostics() {
   const data::Transitions& val = demos_.validation;
   if (val.size() == 0) return;
   torch::NoGradGuard no_grad;
-  const torch::Tensor s = val.states.to(device_, torch::kFloat32);
-  const torch::Tensor s2 = val.next_states.to(device_, torch::kFloat32);
-  const torch::Tensor chosen = model_->policy_logits(model_->to_model_states(s)).argmax(1);
+  std::vector<torch::Tensor> chosen, labels;
+  for (int64_t begin = 0; begin < val.size(); begin += kDiagnosticChunk) {
+    const int64_t len = std::min(kDiagnosticChunk, val.size() - begin);
+    const torch::Tensor s = val.states.narrow(0, begin, len).to(device_, torch::kFloat32);
+    const torch::Tensor s2 = val.next_states.narrow(0, begin, len).to(device_, torch::kFloat32);
+    chosen.push_back(model_->policy_logits(model_->to_model_states(s)).argmax(1).cpu());
+    labels.push_back(closest_latents(*model_, s, s2, options_.label_distance).cpu());
+  }
   const torch::Tensor share =
-      torch::bincount(chosen.cpu(), {}, latents_).max().to(torch::kFloat64) /
+      torch::bincount(torch::cat(chosen), {}, latents_).max().to(torch::kFloat64) /
       static_cast<double>(val.size());
   val_policy_top_share_ = share.item<double>();
-  if (val.actions.defined() && val.actions.numel() == val.size()) {
-    const torch::Tensor labels = closest_latents(*model_, s, s2, options_.label_distance);
+  if (val.actions.defined() && val.actions.numel() == val.size())
     val_label_agreement_ =
-        label_agreement(labels, val.actions, latents_, spec_.num_actions).agreement;
-  }
+        label_agreement(torch::cat(labels), val.actions, latents_, spec_.num_actions).agreement;
 }
 
 void IlpoMethod::require_trained(const char* what) const {
   if (!trained_) throw std::logic_error(std::string("ilpo: ") + what + " before train_offline");
 }
 
-torch::Tensor IlpoMethod::observations_tensor(const std::vector<float>& values,
+void IlpoMethod::stream_step1_from(std::string dataset_dir, std::vector<int64_t> train_episodes) {
+  if (!images_) throw InputError("ilpo: streaming step 1 is for image observations");
+  stream_dir_ = std::move(dataset_dir);
+  stream_episodes_ = std::move(train_episodes);
+}
+
+torch::Tensor IlpoMethod::observations_tensor(const envs::Observation& observation,
                                               int64_t rows) const {
   std::vector<int64_t> shape{rows};
   shape.insert(shape.end(), obs_shape_.begin(), obs_shape_.end());
-  return torch::from_blob(const_cast<float*>(values.data()), shape, torch::kFloat32).to(device_);
+  if (!images_)
+    return torch::from_blob(const_cast<float*>(observation.values.data()), shape, torch::kFloat32)
+        .to(device_);
+  const auto& hwc = spec_.observation_space.shape;
+  torch::Tensor chw = torch::empty(shape, torch::kFloat32);
+  data::hwc_to_chw_unit(observation.pixels.data(), rows, {hwc[0], hwc[1], hwc[2]},
+                        chw.data_ptr<float>());
+  return chw.to(device_);
 }
 
 torch::Tensor IlpoMethod::greedy_actions(const torch::Tensor& raw_states) {
@@ -159,14 +211,13 @@ int IlpoMethod::act_online(const envs::Env&, const envs::Observation& observatio
     ++explored_;
     return explore_rng_.uniform_int(spec_.num_actions);
   }
-  return static_cast<int>(
-      greedy_actions(observations_tensor(observation.values, 1)).item<int64_t>());
+  return static_cast<int>(greedy_actions(observations_tensor(observation, 1)).item<int64_t>());
 }
 
 void IlpoMethod::observe_online(const OnlineTransition& t) {
   require_trained("observe_online");
-  const torch::Tensor s = observations_tensor(t.observation.values, 1);
-  const torch::Tensor s2 = observations_tensor(t.result.observation.values, 1);
+  const torch::Tensor s = observations_tensor(t.observation, 1);
+  const torch::Tensor s2 = observations_tensor(t.result.observation, 1);
   const int64_t z = closest_latents(*model_, s, s2, options_.label_distance).item<int64_t>();
   {
     torch::NoGradGuard no_grad;
@@ -180,8 +231,7 @@ void IlpoMethod::observe_online(const OnlineTransition& t) {
 
 void IlpoMethod::act_greedy(envs::VectorEnv& envs, std::vector<int>& actions) {
   require_trained("act_greedy");
-  const torch::Tensor a =
-      greedy_actions(observations_tensor(envs.observations().values, envs.size()));
+  const torch::Tensor a = greedy_actions(observations_tensor(envs.observations(), envs.size()));
   actions.resize(static_cast<size_t>(envs.size()));
   const int64_t* p = a.data_ptr<int64_t>();
   for (int i = 0; i < envs.size(); ++i) actions[static_cast<size_t>(i)] = static_cast<int>(p[i]);

@@ -16,6 +16,7 @@
 
 #include <c10/core/Device.h>
 
+#include "envs/env.h"
 #include "envs/env_spec.h"
 #include "envs/random.h"
 #include "ilpo/data/transitions.h"
@@ -45,6 +46,12 @@ class IlpoMethod : public Method {
   void act_greedy(envs::VectorEnv& envs, std::vector<int>& actions) override;
   std::vector<Metric> metrics() const override;
 
+  /// Makes train_offline stream step 1's minibatches from `dataset_dir`'s HDF5 file (episodes
+  /// `train_episodes`, empty: all) instead of reading the in-memory training transitions, which
+  /// may then be empty; the validation transitions stay in memory (keep them a bounded subset).
+  /// Image observations only (set before train_offline).
+  void stream_step1_from(std::string dataset_dir, std::vector<int64_t> train_episodes);
+
   /// Called after every step-1 epoch (set before train_offline).
   void set_epoch_callback(Step1EpochCallback callback) { epoch_callback_ = std::move(callback); }
   const std::vector<Step1EpochStats>& step1_history() const { return step1_history_; }
@@ -66,7 +73,9 @@ class IlpoMethod : public Method {
   const RemapLearner* remap_learner() const { return learner_.get(); }
 
  private:
-  torch::Tensor observations_tensor(const std::vector<float>& values, int64_t rows) const;
+  /// `rows` observations (vectors, or HWC uint8 images decoded to CHW floats in [0, 1]) as the
+  /// networks' raw states on the model's device.
+  torch::Tensor observations_tensor(const envs::Observation& observation, int64_t rows) const;
   /// Greedy actions for raw observation rows (N x ...), as int64 on the CPU.
   torch::Tensor greedy_actions(const torch::Tensor& raw_states);
   void compute_offline_diagnostics();
@@ -77,7 +86,10 @@ class IlpoMethod : public Method {
   data::TransitionSplit demos_;
   c10::Device device_;
   int64_t latents_ = 0;
-  std::vector<int64_t> obs_shape_;
+  std::vector<int64_t> obs_shape_;  ///< what the networks read: {D}, or {C, H, W} for images
+  bool images_ = false;
+  std::string stream_dir_;
+  std::vector<int64_t> stream_episodes_;
   nets::LatentModel model_{nullptr};
   nets::ActionRemap remap_{nullptr};
   std::unique_ptr<RemapLearner> learner_;

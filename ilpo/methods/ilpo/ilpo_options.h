@@ -18,21 +18,32 @@ enum class LabelDistance {
   State,
   /// argmin_z || E_p(s') - E_p(s + G(E_p(s), z)) ||.
   Embedding,
+  /// The default for the observation kind: Embedding for images (where a pixel distance is
+  /// dominated by whatever moved most, e.g. the scrolling background), State for vectors.
+  Auto,
 };
 
 inline const char* to_string(LabelDistance d) {
-  return d == LabelDistance::State ? "state" : "embedding";
+  return d == LabelDistance::State ? "state" : d == LabelDistance::Embedding ? "embedding" : "auto";
 }
-/// "state" or "embedding"; throws ilpo::InputError otherwise.
+/// "auto", "state" or "embedding"; throws ilpo::InputError otherwise.
 inline LabelDistance parse_label_distance(const std::string& name) {
   if (name == "state") return LabelDistance::State;
   if (name == "embedding") return LabelDistance::Embedding;
-  throw InputError("label_distance '" + name + "': expected state or embedding");
+  if (name == "auto") return LabelDistance::Auto;
+  throw InputError("label_distance '" + name + "': expected auto, state or embedding");
+}
+/// Auto resolved for the observations: Embedding for images, State for vectors.
+inline LabelDistance resolve_label_distance(LabelDistance d, bool image_observations) {
+  if (d != LabelDistance::Auto) return d;
+  return image_observations ? LabelDistance::Embedding : LabelDistance::State;
 }
 
 struct IlpoOptions {
   // --- model
   int latent_actions = 0;  ///< |Z|; 0 means the environment's number of actions
+  /// Mlp for vector observations; Conv (the paper's conv/deconv networks) for images, which
+  /// read H x W x C uint8 observations as C x H x W floats in [0, 1].
   nets::NetKind net_kind = nets::NetKind::Mlp;
 
   // --- step 1 (offline): L_min + L_exp on the demonstrations
@@ -51,7 +62,7 @@ struct IlpoOptions {
   int64_t step2_batch_size = 32;  ///< also the buffer size at which updates start
   common::AdamConfig step2_adam{2e-3, 0.9, 0.999, 1e-8};
   double epsilon = 0.2;  ///< probability of a uniformly random action in act_online
-  LabelDistance label_distance = LabelDistance::State;
+  LabelDistance label_distance = LabelDistance::Auto;
 
   // --- runtime
   int threads = 1;  ///< LibTorch intra-op threads (process-wide setting)

@@ -7,6 +7,7 @@ namespace ilpo::methods {
 torch::Tensor closest_latents(nets::LatentModelImpl& model, const torch::Tensor& raw_states,
                               const torch::Tensor& raw_next_states, LabelDistance distance) {
   torch::NoGradGuard no_grad;
+  distance = resolve_label_distance(distance, model.options().kind == nets::NetKind::Conv);
   const torch::Tensor states = model.to_model_states(raw_states);
   const torch::Tensor deltas =
       model.generator->forward(model.encoder->forward(states));  // B x Z x ...

@@ -13,7 +13,8 @@
 namespace ilpo::methods {
 
 /// z_t = argmin_z distance(s', s + G(E_p(s), z)) for raw states B x ... and raw next states
-/// B x ...; returns int64 B on the model's device. No gradients. See LabelDistance for the metric.
+/// B x ...; returns int64 B on the model's device. No gradients. See LabelDistance for the metric
+/// (Auto: embedding distance for conv models, state distance for mlp ones).
 torch::Tensor closest_latents(nets::LatentModelImpl& model, const torch::Tensor& raw_states,
                               const torch::Tensor& raw_next_states, LabelDistance distance);
 

@@ -3,6 +3,7 @@
 #include <torch/torch.h>
 
 #include "envs/input_error.h"
+#include "ilpo/methods/divergence.h"
 
 namespace ilpo::methods {
 
@@ -55,7 +56,9 @@ std::optional<double> RemapLearner::update() {
   loss.backward();
   optimizer_->step();
   ++updates_;
-  return loss.item<double>();
+  const double value = loss.item<double>();
+  require_finite(value, "ILPO step 2 remap loss (update " + std::to_string(updates_) + ")");
+  return value;
 }
 
 torch::Tensor RemapLearner::states() const {

@@ -7,6 +7,7 @@
 #include <torch/torch.h>
 
 #include "envs/random.h"
+#include "ilpo/methods/divergence.h"
 
 namespace ilpo::methods {
 
@@ -127,7 +128,6 @@ Step1Summary Step1Trainer::fit(const data::Transitions& train, const data::Trans
   std::iota(order.begin(), order.end(), int64_t{0});
   const int64_t batches = n / batch;
   model_->train();
-  Step1Summary summary;
   for (int epoch = 1; epoch <= options_.epochs; ++epoch) {
     const auto start = std::chrono::steady_clock::now();
     for (int64_t i = n - 1; i > 0; --i)  // Fisher-Yates with the project's portable RNG
@@ -146,23 +146,42 @@ Step1Summary Step1Trainer::fit(const data::Transitions& train, const data::Trans
       batch_min.push_back(losses.l_min);
       batch_exp.push_back(losses.l_exp);
     }
-    Step1EpochStats stats;
-    stats.epoch = epoch;
-    stats.steps = steps_;
-    stats.l_min = torch::stack(batch_min).sum().item<double>() / static_cast<double>(batches);
-    stats.l_exp = torch::stack(batch_exp).sum().item<double>() / static_cast<double>(batches);
-    if (val.states.defined())
-      stats.val_l_min = evaluate_l_min(*model_, val.states, val.deltas, options_.eval_batch_size);
-    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    spdlog::info("ilpo step 1: epoch {}/{} L_min {:.5f} L_exp {:.5f} val L_min {:.5f} ({:.1f} s)",
-                 epoch, options_.epochs, stats.l_min, stats.l_exp, stats.val_l_min, stats.seconds);
-    history_.push_back(stats);
-    if (on_epoch) on_epoch(stats);
+    finish_epoch(epoch, batch_min, batch_exp, val, start, on_epoch);
   }
+  return finish(val);
+}
+
+void Step1Trainer::finish_epoch(int epoch, const std::vector<torch::Tensor>& batch_min,
+                                const std::vector<torch::Tensor>& batch_exp, const ModelBatch& val,
+                                std::chrono::steady_clock::time_point start,
+                                const Step1EpochCallback& on_epoch) {
+  const auto batches = static_cast<double>(batch_min.size());
+  Step1EpochStats stats;
+  stats.epoch = epoch;
+  stats.steps = steps_;
+  stats.l_min = torch::stack(batch_min).sum().item<double>() / batches;
+  stats.l_exp = torch::stack(batch_exp).sum().item<double>() / batches;
+  if (val.states.defined())
+    stats.val_l_min = evaluate_l_min(*model_, val.states, val.deltas, options_.eval_batch_size);
+  // Checked once per epoch: the epoch's losses are already synchronised here.
+  require_finite(stats.l_min, "ILPO step 1 L_min (epoch " + std::to_string(epoch) + ")");
+  require_finite(stats.l_exp, "ILPO step 1 L_exp (epoch " + std::to_string(epoch) + ")");
+  if (val.states.defined())
+    require_finite(stats.val_l_min,
+                   "ILPO step 1 validation L_min (epoch " + std::to_string(epoch) + ")");
+  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  spdlog::info("ilpo step 1: epoch {}/{} L_min {:.5f} L_exp {:.5f} val L_min {:.5f} ({:.1f} s)",
+               epoch, options_.epochs, stats.l_min, stats.l_exp, stats.val_l_min, stats.seconds);
+  history_.push_back(stats);
+  if (on_epoch) on_epoch(stats);
+}
+
+Step1Summary Step1Trainer::finish(const ModelBatch& val) {
   model_->eval();
+  Step1Summary summary;
   summary.epochs = options_.epochs;
   summary.steps = steps_;
-  summary.batch_size = batch;
+  summary.batch_size = options_.batch_size;
   summary.adam = options_.adam;
   summary.normalise = options_.normalise;
   summary.seed = options_.seed;
@@ -174,6 +193,46 @@ Step1Summary Step1Trainer::fit(const data::Transitions& train, const data::Trans
     summary.val_l_min = evaluate_l_min(*model_, val.states, val.deltas, options_.eval_batch_size);
   }
   return summary;
+}
+
+Step1Summary Step1Trainer::fit(data::ImageBatchStream& stream, const data::Transitions& validation,
+                               const Step1EpochCallback& on_epoch) {
+  if (options_.normalise)
+    throw InputError(
+        "step 1: normalise is not supported when streaming images (they are "
+        "already scaled to [0, 1])");
+  if (stream.batches_per_epoch() < 1)
+    throw InputError("step 1: " + std::to_string(stream.transitions()) +
+                     " training transitions, fewer than one batch");
+  ModelBatch val;
+  if (validation.size() > 0) val = to_model_coordinates(*model_, validation);
+  const torch::Device device = model_->state_norm->mean().device();
+  std::vector<int64_t> shape{0};
+  for (int64_t d : stream.chw_shape()) shape.push_back(d);
+  model_->train();
+  data::ImageBatch batch;
+  for (int epoch = 1; epoch <= options_.epochs; ++epoch) {
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<torch::Tensor> batch_min, batch_exp;
+    while (stream.next(batch)) {
+      if (batch.epoch != epoch)
+        throw std::logic_error("step 1: the image stream is at another epoch than the trainer");
+      shape[0] = batch.rows;
+      // The batch's buffers stay alive until the next call to next(), after this step.
+      const torch::Tensor s =
+          torch::from_blob(batch.states.data(), shape, torch::kFloat32).to(device);
+      const torch::Tensor s2 =
+          torch::from_blob(batch.next_states.data(), shape, torch::kFloat32).to(device);
+      const Step1Losses losses = step(model_->to_model_states(s), model_->to_model_deltas(s2 - s));
+      batch_min.push_back(losses.l_min);
+      batch_exp.push_back(losses.l_exp);
+    }
+    if (batch_min.empty())
+      throw std::logic_error("step 1: the image stream ran out before epoch " +
+                             std::to_string(epoch));
+    finish_epoch(epoch, batch_min, batch_exp, val, start, on_epoch);
+  }
+  return finish(val);
 }
 
 }  // namespace ilpo::methods

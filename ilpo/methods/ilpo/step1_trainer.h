@@ -4,6 +4,7 @@
 ///   L_exp = mean_b ||Δ - Σ_z π(z|s) · stopgrad(G(E_p(s), z))||²   (π and E_p)
 /// where Δ = s' - s, all in the model's coordinates (standardised when normalising).
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -12,6 +13,7 @@
 
 #include "ilpo/common/adam_config.h"
 #include "ilpo/common/flat_adam.h"
+#include "ilpo/data/image_batch_stream.h"
 #include "ilpo/data/transitions.h"
 #include "ilpo/methods/ilpo/step1_summary.h"
 #include "ilpo/nets/latent_model.h"
@@ -63,6 +65,14 @@ class Step1Trainer {
   Step1Summary fit(const data::Transitions& train, const data::Transitions& validation,
                    const Step1EpochCallback& on_epoch = {});
 
+  /// The same training on image minibatches streamed from a dataset file: one epoch per epoch of
+  /// `stream` (which must have been made with options.epochs epochs and batch_size; the stream
+  /// shuffles, drops the partial batch and decodes). `validation` may be empty (a bounded
+  /// in-memory subset). Throws ilpo::InputError when normalising or the stream holds fewer rows
+  /// than one batch.
+  Step1Summary fit(data::ImageBatchStream& stream, const data::Transitions& validation,
+                   const Step1EpochCallback& on_epoch = {});
+
   /// One gradient step of L_min + L_exp on a model-coordinate batch; returns its losses, detached.
   Step1Losses step(const torch::Tensor& model_states, const torch::Tensor& model_deltas);
 
@@ -70,6 +80,12 @@ class Step1Trainer {
   nets::LatentModel model() const { return model_; }
 
  private:
+  void finish_epoch(int epoch, const std::vector<torch::Tensor>& batch_min,
+                    const std::vector<torch::Tensor>& batch_exp, const ModelBatch& val,
+                    std::chrono::steady_clock::time_point start,
+                    const Step1EpochCallback& on_epoch);
+  Step1Summary finish(const ModelBatch& val);
+
   nets::LatentModel model_;
   Step1Options options_;
   std::unique_ptr<common::FlatAdam> optimizer_;

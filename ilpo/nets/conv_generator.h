@@ -1,0 +1,38 @@
+#pragma once
+/// The deconvolutional generator of the paper's appendix: one-hot z -> FC(latent_embedding),
+/// tiled over the embedding's h x w and joined with E(s) channel-wise, lrelu, then 4x4 stride-2
+/// transposed convolutions back to the image (128 x 128: Deconv120 -> 120 -> 120 -> 60 -> 30 ->
+/// C), all |Z| latents in one pass.
+///
+/// The output is linear (no tanh): Δ of images scaled to [0, 1] lies in [-1, 1] and is often
+/// exactly ±1 where flat-coloured sprites move, which a tanh reaches only at infinity.
+
+#include <vector>
+
+#include <torch/nn/modules/conv.h>
+#include <torch/nn/modules/linear.h>
+
+#include "ilpo/nets/conv_layout.h"
+#include "ilpo/nets/generator.h"
+
+namespace ilpo::nets {
+
+/// Reads embedding (must equal the layout's embedding size), latents, latent_embedding,
+/// output_shape (must be {C, H, W}), conv_channels and leak.
+class ConvGeneratorImpl : public GeneratorImpl {
+ public:
+  explicit ConvGeneratorImpl(const GeneratorOptions& options);
+  /// B x embedding -> B x Z x C x H x W.
+  torch::Tensor forward(const torch::Tensor& embedding) override;
+  int64_t num_latents() const override { return options_.latents; }
+  const ConvLayout& layout() const { return layout_; }
+
+ private:
+  GeneratorOptions options_;
+  ConvLayout layout_;
+  torch::nn::Linear fc_latent{nullptr};  ///< one-hot z (Z) -> latent_embedding
+  std::vector<torch::nn::ConvTranspose2d> deconvs_;
+};
+TORCH_MODULE(ConvGenerator);
+
+}  // namespace ilpo::nets

@@ -1,0 +1,144 @@
+// The conv/deconv networks of the paper's image experiments: layer geometry at 64 and 128, output
+// shapes of E_p, G, π(z|s) and π(a|z, s), gradients reaching every parameter, and closest-latent
+// labelling in embedding space.
+#include <chrono>
+
+#include <torch/torch.h>
+#include <catch2/catch.hpp>
+
+#include "envs/input_error.h"
+#include "ilpo/methods/ilpo/latent_labeling.h"
+#include "ilpo/methods/ilpo/step1_trainer.h"
+#include "ilpo/nets/action_remap.h"
+#include "ilpo/nets/conv_layout.h"
+#include "ilpo/nets/latent_model.h"
+
+using namespace ilpo;
+
+namespace {
+
+nets::LatentModelOptions conv_model(int64_t side, int64_t latents) {
+  nets::LatentModelOptions o;
+  o.kind = nets::NetKind::Conv;
+  o.observation_shape = {3, side, side};
+  o.latents = latents;
+  o.latent_embedding = 120;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("conv stacks follow the paper's widths and halve the image to 2 x 2", "[conv]") {
+  CHECK(nets::default_conv_channels(128, 128) == std::vector<int64_t>{30, 60, 120, 120, 120, 120});
+  CHECK(nets::default_conv_channels(64, 64) == std::vector<int64_t>{30, 60, 120, 120, 120});
+  const nets::ConvLayout l128 = nets::conv_layout({3, 128, 128}, {}, "test");
+  CHECK(l128.embedding_shape == std::vector<int64_t>{120, 2, 2});
+  CHECK(l128.decoder_channels() == std::vector<int64_t>{120, 120, 120, 60, 30, 3});
+  // BCO's smaller image embedding: Conv15 -> lrelu -> Conv30.
+  const nets::ConvLayout small = nets::conv_layout({3, 64, 64}, {15, 30}, "test");
+  CHECK(small.embedding_shape == std::vector<int64_t>{30, 16, 16});
+  CHECK_THROWS_AS(nets::default_conv_channels(96, 96), InputError);
+  CHECK_THROWS_AS(nets::conv_layout({3, 12, 12}, {8, 8, 8}, "test"), InputError);
+  CHECK_THROWS_AS(nets::conv_layout({64, 64}, {}, "test"), InputError);
+}
+
+TEST_CASE("conv E_p, G, pi(z|s) and pi(a|z,s) have the documented shapes at 64 and 128", "[conv]") {
+  torch::manual_seed(0);
+  for (const int64_t side : {64, 128}) {
+    const int64_t batch = 2, latents = 5, actions = 7;
+    nets::LatentModel model(conv_model(side, latents));
+    const torch::Tensor s = torch::rand({batch, 3, side, side});
+    const nets::LatentModelOutput out = model->forward(s);
+    CHECK(model->encoder->embedding_size() == 120 * 2 * 2);
+    CHECK(out.embedding.sizes() == torch::IntArrayRef({batch, 480}));
+    CHECK(out.deltas.sizes() == torch::IntArrayRef({batch, latents, 3, side, side}));
+    CHECK(out.logits.sizes() == torch::IntArrayRef({batch, latents}));
+    CHECK(model->predicted_next_states(s, out.deltas).sizes() == out.deltas.sizes());
+
+    nets::ActionRemapOptions ro;
+    ro.kind = nets::NetKind::Conv;
+    ro.observation_shape = {3, side, side};
+    ro.latents = latents;
+    ro.num_actions = actions;
+    ro.latent_embedding = 120;
+    ro.hidden1 = ro.hidden2 = 64;
+    nets::ActionRemap remap(ro);
+    const torch::Tensor z = torch::tensor({int64_t{0}, int64_t{4}});
+    CHECK(remap->forward(s, z).sizes() == torch::IntArrayRef({batch, actions}));
+  }
+}
+
+TEST_CASE("one conv step-1 step reaches every parameter and changes the losses", "[conv]") {
+  torch::manual_seed(1);
+  nets::LatentModel model(conv_model(64, 3));
+  const torch::Tensor s = torch::rand({4, 3, 64, 64});
+  const torch::Tensor delta = (torch::rand({4, 3, 64, 64}) - s) * 0.5;
+  const methods::Step1Losses losses = methods::step1_losses(*model, s, delta);
+  torch::autograd::backward({losses.l_min, losses.l_exp});
+  for (const auto& p : model->named_parameters()) {
+    INFO(p.key());
+    REQUIRE(p.value().grad().defined());
+    CHECK(p.value().grad().abs().sum().item<double>() > 0.0);
+  }
+  methods::Step1Options o;
+  o.adam.lr = 1e-3;
+  methods::Step1Trainer trainer(model, o);
+  const double before = methods::evaluate_l_min(*model, s, delta);
+  for (int i = 0; i < 5; ++i) trainer.step(s, delta);
+  CHECK(methods::evaluate_l_min(*model, s, delta) < before);
+}
+
+TEST_CASE("embedding-space labelling picks the latent whose prediction produced s'", "[conv]") {
+  torch::manual_seed(2);
+  const int64_t batch = 6, latents = 4;
+  nets::LatentModel model(conv_model(16, latents));
+  model->eval();
+  const torch::Tensor s = torch::rand({batch, 3, 16, 16});
+  torch::Tensor deltas;
+  {
+    torch::NoGradGuard no_grad;
+    deltas = model->forward(s).deltas;  // B x Z x 3 x 16 x 16
+  }
+  // Row b moves by latent (b * 3) % Z's own prediction, plus noise far smaller than the gaps
+  // between the latents' predictions.
+  const torch::Tensor truth = torch::arange(batch, torch::kInt64).mul(3).remainder(latents);
+  const torch::Tensor chosen = deltas.index({torch::arange(batch, torch::kInt64), truth});
+  const torch::Tensor next = s + chosen + 1e-6 * torch::randn_like(s);
+  for (const auto distance : {methods::LabelDistance::Embedding, methods::LabelDistance::Auto,
+                              methods::LabelDistance::State}) {
+    const torch::Tensor labels = methods::closest_latents(*model, s, next, distance);
+    CHECK(labels.equal(truth));
+  }
+  // A transition no latent explains still gets one of them.
+  const torch::Tensor far =
+      methods::closest_latents(*model, s, 1.0 - s, methods::LabelDistance::Embedding);
+  CHECK(far.min().item<int64_t>() >= 0);
+  CHECK(far.max().item<int64_t>() < latents);
+}
+
+// Timing, not a check: `test_core "[.bench][conv]"` prints µs per step-1 gradient step of the
+// paper's image networks (|Z| = 5, batch 100) at 64 x 64 and 128 x 128, on 1 and 2 threads.
+TEST_CASE("conv step-1 step time at 64 and 128, batch 100", "[.bench][conv]") {
+  const int previous_threads = torch::get_num_threads();
+  for (const int threads : {1, 2}) {
+    torch::set_num_threads(threads);
+    for (const int64_t side : {64, 128}) {
+      torch::manual_seed(0);
+      nets::LatentModel model(conv_model(side, 5));
+      const torch::Tensor s = torch::rand({100, 3, side, side});
+      const torch::Tensor delta = torch::rand({100, 3, side, side}) - s;
+      methods::Step1Trainer trainer(model, {});
+      trainer.step(s, delta);  // warm-up: allocations and first-touch
+      const int steps = side == 64 ? 4 : 2;
+      const auto start = std::chrono::steady_clock::now();
+      for (int i = 0; i < steps; ++i) trainer.step(s, delta);
+      const double us =
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+              .count() /
+          steps;
+      WARN("conv step 1, " << side << "x" << side << ", batch 100, |Z| 5, " << threads
+                           << " thread(s): " << static_cast<int64_t>(us) << " us/step");
+    }
+  }
+  torch::set_num_threads(previous_threads);
+}

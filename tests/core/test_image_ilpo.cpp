@@ -1,0 +1,138 @@
+// ILPO on CoinRun images: demonstrations collected here with the planner expert, step 1 streamed
+// from the dataset file through the conv/deconv networks, then step 2 acting on pixels.
+#include <unistd.h>
+
+#include <filesystem>
+
+#include <torch/torch.h>
+#include <catch2/catch.hpp>
+
+#include "envs/registry.h"
+#include "ilpo/data/collect.h"
+#include "ilpo/data/demo_dataset.h"
+#include "ilpo/data/image_batch_stream.h"
+#include "ilpo/data/transitions.h"
+#include "ilpo/methods/ilpo/ilpo_method.h"
+#include "ilpo/methods/ilpo/step1_trainer.h"
+
+using namespace ilpo;
+namespace fs = std::filesystem;
+
+namespace {
+
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "ilpo-image-test-XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
+    path_ = pattern;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  std::string operator/(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  fs::path path_;
+};
+
+const envs::EnvParams kCoinRun64{{"resolution", "64"}, {"num_levels", "1"}};
+
+/// About `steps` planner transitions (30% random actions) on one easy 64 x 64 CoinRun level.
+std::string collect_coinrun(const TempDir& dir, int64_t steps, uint64_t seed) {
+  data::CollectOptions o;
+  o.steps = steps;
+  o.noise = 0.3;
+  o.seed = seed;
+  o.clean_eval_episodes = 0;
+  const std::string out = dir / "coinrun";
+  data::collect_demonstrations("CoinRun", kCoinRun64, "planner", o, out, false);
+  return out;
+}
+
+nets::LatentModelOptions coinrun_model(int64_t latents) {
+  nets::LatentModelOptions o;
+  o.kind = nets::NetKind::Conv;
+  o.observation_shape = {3, 64, 64};
+  o.latents = latents;
+  o.latent_embedding = 120;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("streamed step 1 on CoinRun frames learns: L_min falls below the mean-delta baseline",
+          "[image][.slow]") {
+  TempDir dir;
+  const std::string path = collect_coinrun(dir, 400, 3);
+  const data::Transitions all = data::to_transitions(data::DemoDataset::load(path));
+  const torch::Tensor deltas = all.next_states - all.states;
+  // Predicting the mean Δ for every row: what a model that ignores s and z achieves.
+  const double mean_delta_baseline =
+      (deltas - deltas.mean(0, true)).square().flatten(1).sum(1).mean().item<double>();
+
+  for (const uint64_t seed : {0, 1}) {
+    torch::manual_seed(seed);
+    nets::LatentModel model(coinrun_model(4));
+    const double initial = methods::evaluate_l_min(*model, all.states, deltas, 64);
+    methods::Step1Options o;
+    o.epochs = 6;
+    o.batch_size = 32;
+    o.adam.lr = 1e-3;
+    o.seed = seed;
+    methods::Step1Trainer trainer(model, o);
+    data::ImageBatchStreamOptions so;
+    so.dataset_dir = path;
+    so.batch_size = o.batch_size;
+    so.epochs = o.epochs;
+    so.seed = seed;
+    data::ImageBatchStream stream(so);
+    trainer.fit(stream, {});
+    const double final_l_min = methods::evaluate_l_min(*model, all.states, deltas, 64);
+    INFO("seed " << seed << ": initial " << initial << ", final " << final_l_min
+                 << ", mean-delta baseline " << mean_delta_baseline);
+    CHECK(final_l_min < 0.5 * initial);
+    CHECK(final_l_min < mean_delta_baseline);
+  }
+}
+
+TEST_CASE("ILPO with conv networks streams step 1 and acts on CoinRun pixels", "[image]") {
+  TempDir dir;
+  const std::string path = collect_coinrun(dir, 120, 4);
+  const data::DemoDataset dataset = data::DemoDataset::load(path);
+  const data::TransitionSplit demos = data::split_by_episode(dataset, {0.0, 0});
+  auto env = envs::make_env("CoinRun", kCoinRun64);
+
+  methods::IlpoOptions o;
+  o.net_kind = nets::NetKind::Conv;
+  o.latent_actions = 3;
+  o.step1_epochs = 1;
+  o.step1_batch_size = 16;
+  o.step2_batch_size = 4;
+  methods::IlpoMethod ilpo(o, env->spec(), {{}, demos.train});  // validation: a small subset
+  CHECK(ilpo.options().label_distance == methods::LabelDistance::Embedding);  // auto, for images
+  ilpo.stream_step1_from(path, {});
+  ilpo.train_offline();
+  CHECK(ilpo.step1_summary().steps == dataset.metadata().total_steps / 16);
+  CHECK(std::isfinite(ilpo.step1_summary().l_min));
+
+  envs::Observation obs = env->reset(7);
+  envs::StepResult result;
+  for (int t = 0; t < 6; ++t) {
+    const int a = ilpo.act_online(*env, obs);
+    REQUIRE(a >= 0);
+    REQUIRE(a < env->spec().num_actions);
+    env->step(a, result);
+    ilpo.observe_online({obs, a, result});
+    obs = result.terminated || result.truncated ? env->reset(8 + t) : result.observation;
+  }
+  CHECK(ilpo.remap_learner()->size() == 6);
+  CHECK(ilpo.remap_learner()->updates() >= 1);
+
+  // Vector networks on images, and image networks on vectors, are refused.
+  o.net_kind = nets::NetKind::Mlp;
+  CHECK_THROWS_AS(methods::IlpoMethod(o, env->spec(), {}), InputError);
+  o.net_kind = nets::NetKind::Conv;
+  CHECK_THROWS_AS(methods::IlpoMethod(o, envs::make_env("CartPole-v1")->spec(), {}), InputError);
+}
