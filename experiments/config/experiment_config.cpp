@@ -22,7 +22,8 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
     c.demos.expert = tree.get_string("demos.generate.expert");
     c.demos.path = tree.get_string("demos.path");
     // The expert must exist when it acts (method expert) or generates demonstrations.
-    const bool generates = c.demos.path.empty() && c.method == "ilpo";
+    const bool uses_demos = c.method == "ilpo" || c.method == "bc" || c.method == "bco";
+    const bool generates = c.demos.path.empty() && uses_demos;
     if (generates || c.method == "expert") envs::make_expert(c.demos.expert, env->spec());
   } catch (const InputError& e) {
     throw InputError(tree.source() + ": " + e.what());
@@ -37,7 +38,9 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
   c.schedule.eval_every = tree.get_int("schedule.eval_every");
   c.schedule.eval_episodes = static_cast<int>(tree.get_int("schedule.eval_episodes"));
 
+  const nets::NetKind net_kind = nets::parse_net_kind(tree.get_string("ilpo.net"));
   methods::IlpoOptions& o = c.ilpo;
+  o.net_kind = net_kind;
   o.latent_actions = static_cast<int>(tree.get_int("ilpo.latent_actions"));
   o.step1_epochs = static_cast<int>(tree.get_int("ilpo.epochs"));
   o.step1_batch_size = tree.get_int("ilpo.batch_size");
@@ -52,6 +55,37 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
   o.threads = c.threads;
   o.device = c.device;
   c.share_step1 = tree.get_bool("ilpo.share_step1");
+
+  // The baselines share ILPO's network family, so an encoder variant reaches every method.
+  methods::BcOptions& bc = c.bc;
+  bc.net_kind = net_kind;
+  bc.epochs = static_cast<int>(tree.get_int("bc.epochs"));
+  bc.batch_size = tree.get_int("bc.batch_size");
+  bc.adam.lr = tree.get_double("bc.lr");
+  bc.normalise = tree.get_bool("bc.normalize");
+  bc.threads = c.threads;
+  bc.device = c.device;
+
+  methods::BcoOptions& bco = c.bco;
+  bco.net_kind = net_kind;
+  bco.pre_interactions = tree.get_int("bco.pre_interactions");
+  bco.steps_per_iteration = tree.get_int("bco.steps_per_iteration");
+  bco.inverse_updates = tree.get_int("bco.inverse_updates");
+  bco.policy_updates = tree.get_int("bco.policy_updates");
+  bco.batch_size = tree.get_int("bco.batch_size");
+  bco.adam.lr = tree.get_double("bco.lr");
+  bco.epsilon = tree.get_double("bco.epsilon");
+  bco.normalise = tree.get_bool("bco.normalize");
+  bco.threads = c.threads;
+  bco.device = c.device;
+
+  // Only the chosen method's options must hold together; the others are never used.
+  try {
+    if (c.method == "bc") methods::validate(c.bc);
+    if (c.method == "bco") methods::validate(c.bco);
+  } catch (const InputError& e) {
+    throw InputError(tree.source() + ": " + e.what());
+  }
   return c;
 }
 

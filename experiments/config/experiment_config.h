@@ -8,6 +8,8 @@
 
 #include "envs/env_params.h"
 #include "experiments/config/config_tree.h"
+#include "ilpo/methods/bc/bc_options.h"
+#include "ilpo/methods/bco/bco_options.h"
 #include "ilpo/methods/ilpo/ilpo_options.h"
 
 namespace ilpo::config {
@@ -42,13 +44,16 @@ struct ExperimentConfig {
   EnvConfig env;
   DemoConfig demos;
   ScheduleConfig schedule;
-  methods::IlpoOptions ilpo;  ///< seed and device are filled per run
+  methods::IlpoOptions ilpo;  ///< seed is filled per run
   bool share_step1 = false;
+  methods::BcOptions bc;    ///< seed is filled per run
+  methods::BcoOptions bco;  ///< seed is filled per run
 };
 
 /// Converts a validated tree; `default_name` is used when the config's name is empty. Checks
 /// what the per-key validation cannot (the env exists, its parameters are valid, the expert
-/// exists for it) and throws ilpo::InputError naming the config's source.
+/// exists for it, the chosen method's options are consistent) and throws ilpo::InputError naming
+/// the config's source.
 ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string& default_name);
 
 }  // namespace ilpo::config

@@ -4,13 +4,18 @@
 
 #include "envs/input_error.h"
 #include "envs/random.h"
+#include "experiments/runner/demo_cache.h"
+#include "ilpo/data/episode_split.h"
+#include "ilpo/data/metadata_json.h"
+#include "ilpo/methods/bc/bc_method.h"
+#include "ilpo/methods/bco/bco_method.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
 #include "ilpo/methods/reference_methods.h"
 
 namespace ilpo::runner {
 
 bool method_uses_demonstrations(const std::string& method) {
-  return method == "ilpo";
+  return method == "ilpo" || method == "bc" || method == "bco";
 }
 
 std::unique_ptr<methods::Method> make_method(const config::ExperimentConfig& config,
@@ -31,7 +36,26 @@ std::unique_ptr<methods::Method> make_method(const config::ExperimentConfig& con
                          methods::IlpoMethod::kStep1CheckpointFile;
       options.step1_checkpoint = first.string();
     }
-    return std::make_unique<methods::IlpoMethod>(options, spec, demos);
+    auto ilpo = std::make_unique<methods::IlpoMethod>(options, spec, demos);
+    if (spec.observation_space.dtype == envs::ObsDtype::UInt8) {
+      // Images: step 1 streams its minibatches from the dataset file (bounded memory), from the
+      // same training episodes as the in-memory split.
+      const std::string dir = resolve_demonstrations(config);
+      const data::DatasetMetadata meta = data::read_metadata_file(dir + "/data/metadata.json");
+      const data::SplitOptions split{config.demos.validation_fraction, config.demos.seed};
+      ilpo->stream_step1_from(dir, data::split_episode_indices(meta.total_episodes, split).train);
+    }
+    return ilpo;
+  }
+  if (config.method == "bc") {
+    methods::BcOptions options = config.bc;
+    options.seed = seed;
+    return std::make_unique<methods::BcMethod>(options, spec, demos);
+  }
+  if (config.method == "bco") {
+    methods::BcoOptions options = config.bco;
+    options.seed = seed;
+    return std::make_unique<methods::BcoMethod>(options, spec, demos);
   }
   throw InputError("unknown method '" + config.method + "'");
 }

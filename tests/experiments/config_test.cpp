@@ -93,3 +93,86 @@ TEST_CASE("docs/config.md is the generated key table", "[config][docs]") {
   INFO("regenerate with: build/ilpo config describe --markdown > docs/config.md");
   CHECK(text.str() == ilpo::config::describe_schema(true));
 }
+
+TEST_CASE("bc and bco keys fill their options; only the chosen method's are validated",
+          "[config][bc][bco]") {
+  auto experiment = [](const std::string& yaml) {
+    return ilpo::config::to_experiment_config(ConfigTree::load_string(yaml, "m.yaml"), "m");
+  };
+  const auto bco = experiment(
+      "method: bco\nthreads: 2\nbco: {steps_per_iteration: 7, pre_interactions: 11, "
+      "inverse_updates: 3, policy_updates: 4, lr: 0.01, epsilon: 0.5, normalize: false}\n");
+  CHECK(bco.bco.steps_per_iteration == 7);
+  CHECK(bco.bco.pre_interactions == 11);
+  CHECK(bco.bco.inverse_updates == 3);
+  CHECK(bco.bco.policy_updates == 4);
+  CHECK(bco.bco.adam.lr == 0.01);
+  CHECK(bco.bco.epsilon == 0.5);
+  CHECK_FALSE(bco.bco.normalise);
+  CHECK(bco.bco.threads == 2);
+  const auto bc = experiment("method: bc\nbc: {epochs: 4, batch_size: 64, lr: 0.001}\n");
+  CHECK(bc.bc.epochs == 4);
+  CHECK(bc.bc.batch_size == 64);
+  CHECK(bc.bc.adam.lr == 0.001);
+  CHECK(bc.bc.adam.beta1 == 0.5);
+  // A zero learning rate passes the key's range but not BCO's own check, and only matters when
+  // BCO runs.
+  CHECK_THROWS_WITH(experiment("method: bco\nbco: {lr: 0}\n"),
+                    Catch::Contains("m.yaml") && Catch::Contains("bco") &&
+                        Catch::Contains("lr must be positive"));
+  CHECK_NOTHROW(experiment("method: random\nbco: {lr: 0}\nbc: {lr: 0}\n"));
+  CHECK_THROWS_WITH(experiment("bco: {steps_per_iteration: 0}"),
+                    Catch::Contains("bco.steps_per_iteration"));
+}
+
+namespace {
+
+/// The value of `column` in the last row of a curves.csv.
+double last_value(const std::string& csv_path, const std::string& column) {
+  std::ifstream in(csv_path);
+  std::string header, line, last;
+  std::getline(in, header);
+  while (std::getline(in, line)) last = line;
+  auto split = [](const std::string& text) {
+    std::vector<std::string> cells;
+    std::stringstream s(text);
+    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    return cells;
+  };
+  const auto names = split(header), values = split(last);
+  for (size_t i = 0; i < names.size() && i < values.size(); ++i)
+    if (names[i] == column) return std::stod(values[i]);
+  FAIL("no column " << column << " in " << csv_path);
+  return 0.0;
+}
+
+}  // namespace
+
+TEST_CASE("ilpo run drives bco for exactly the interaction budget and bc offline",
+          "[config][cli][bc][bco]") {
+  TempDir dir("baselines");
+  const std::string common = "--set demos.generate.steps=2000 --set demos.cache_dir=" + dir.str() +
+                             "/demos --set schedule.eval_every=40 " +
+                             "--set schedule.eval_episodes=2 --set schedule.interactions=120 ";
+  const auto bco = run_ilpo(
+      "run --set method=bco --set bco.inverse_updates=20 "
+      "--set bco.policy_updates=20 --set bco.pre_interactions=40 "
+      "--set bco.steps_per_iteration=20 " +
+      common + "--out " + dir.str() + "/bco");
+  INFO(bco.output);
+  REQUIRE(bco.status == 0);
+  const std::string bco_curve = dir.str() + "/bco/curves.csv";
+  CHECK(last_value(bco_curve, "interactions") == 120);
+  CHECK(last_value(bco_curve, "bco_interactions") == 120);
+  CHECK(last_value(bco_curve, "bco_iterations") == 1 + (120 - 40) / 20);
+  CHECK(std::filesystem::is_regular_file(dir.str() + "/bco/seed_0/bco.pt"));
+
+  const auto bc =
+      run_ilpo("run --set method=bc --set bc.epochs=1 " + common + "--out " + dir.str() + "/bc");
+  INFO(bc.output);
+  REQUIRE(bc.status == 0);
+  const std::string bc_curve = dir.str() + "/bc/curves.csv";
+  CHECK(last_value(bc_curve, "interactions") == 120);  // flat curve over the same x-axis
+  CHECK(last_value(bc_curve, "bc_epochs") == 1);
+  CHECK(std::filesystem::is_regular_file(dir.str() + "/bc/seed_0/bc.pt"));
+}
