@@ -1,4 +1,8 @@
 // `ilpo run CONFIG.yaml [--set key=value ...] [--out DIR]` and `ilpo config describe`.
+// `ilpo run` exits with 0 when every seed finished, 2 for bad input or output that cannot be
+// written, 3 when a method diverged, 130 / 143 after SIGINT / SIGTERM (the run resumes when the
+// same command is run again) and 1 for anything else; run.json in the results directory says
+// which and why.
 #include <cstdio>
 #include <filesystem>
 
@@ -9,6 +13,8 @@
 #include "experiments/config/config_tree.h"
 #include "experiments/config/experiment_config.h"
 #include "experiments/runner/experiment_runner.h"
+#include "experiments/runner/interrupt.h"
+#include "ilpo/methods/divergence.h"
 
 namespace ilpo::cli {
 
@@ -19,6 +25,9 @@ struct RunArgs {
   std::vector<std::string> overrides;
   std::string out_dir;
 };
+
+/// `ilpo run`'s exit status when a method diverged (a NaN or infinite loss or return).
+constexpr int kDivergedExitStatus = 3;
 
 void run(const RunArgs& args) {
   config::ConfigTree tree = args.config_path.empty()
@@ -32,7 +41,22 @@ void run(const RunArgs& args) {
   const std::string out = args.out_dir.empty() ? "runs/" + experiment.name : args.out_dir;
   spdlog::info("{}: {} on {}, seeds {}, results in {}", experiment.name, experiment.method,
                experiment.env.name, experiment.seeds.size(), out);
-  const auto result = runner::run_experiment(experiment, tree.to_yaml(), out);
+  runner::install_interrupt_handlers();
+  runner::ExperimentResult result;
+  try {
+    result =
+        runner::run_experiment(experiment, tree.to_yaml(), out, {args.config_path, args.overrides});
+  } catch (const runner::Interrupted& e) {
+    std::fprintf(stderr,
+                 "ilpo: %s: complete rows kept in %s; run the same command again to resume\n",
+                 e.what(), out.c_str());
+    set_exit_status(e.exit_status());
+    return;
+  } catch (const methods::DivergenceError& e) {
+    std::fprintf(stderr, "ilpo: diverged: %s (recorded in %s/run.json)\n", e.what(), out.c_str());
+    set_exit_status(kDivergedExitStatus);
+    return;
+  }
   std::printf("%s: %zu seed(s) of %s on %s (expert %.1f, random %.1f)\n", experiment.name.c_str(),
               result.summaries.size(), experiment.method.c_str(), experiment.env.name.c_str(),
               result.expert_return, result.random_return);

@@ -11,10 +11,11 @@
 
 namespace ilpo::runner {
 
-void write_file_atomically(const std::string& path, const std::string& contents) {
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw InputError(path + ": cannot write: " + std::strerror(errno));
+void write_file_checked(const std::string& path, const std::string& contents,
+                        const std::string& report_as) {
+  const std::string& name = report_as.empty() ? path : report_as;
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw InputError(name + ": cannot write: " + std::strerror(errno));
   size_t written = 0;
   while (written < contents.size()) {
     const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
@@ -22,15 +23,27 @@ void write_file_atomically(const std::string& path, const std::string& contents)
       if (errno == EINTR) continue;
       const int err = errno;
       ::close(fd);
-      ::unlink(tmp.c_str());
-      throw InputError(path + ": write failed: " + std::strerror(err));
+      throw InputError(name + ": write failed: " + std::strerror(err));
     }
     written += static_cast<size_t>(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+  // fsync reports the delayed write errors (a full disk on NFS, quota); EINVAL only says that
+  // the target (a device or pipe) has nothing to synchronise.
+  if (::fsync(fd) != 0 && errno != EINVAL) {
     const int err = errno;
+    ::close(fd);
+    throw InputError(name + ": write failed: " + std::strerror(err));
+  }
+  if (::close(fd) != 0) throw InputError(name + ": write failed: " + std::strerror(errno));
+}
+
+void write_file_atomically(const std::string& path, const std::string& contents) {
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  try {
+    write_file_checked(tmp, contents, path);
+  } catch (...) {
     ::unlink(tmp.c_str());
-    throw InputError(path + ": write failed: " + std::strerror(err));
+    throw;
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const int err = errno;

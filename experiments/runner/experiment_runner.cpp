@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <limits>
+#include <sstream>
 
 #include <spdlog/spdlog.h>
 
@@ -12,15 +15,21 @@
 #include "envs/registry.h"
 #include "experiments/runner/atomic_file.h"
 #include "experiments/runner/demo_cache.h"
+#include "experiments/runner/interrupt.h"
 #include "experiments/runner/method_factory.h"
 #include "experiments/runner/progress_line.h"
+#include "experiments/runner/run_record.h"
 #include "ilpo/data/demo_dataset.h"
 #include "ilpo/eval/greedy_eval.h"
+#include "ilpo/methods/divergence.h"
+#include "ilpo/methods/ilpo/ilpo_method.h"
 #include "ilpo/methods/reference_methods.h"
 
 namespace ilpo::runner {
 
 namespace {
+
+namespace fs = std::filesystem;
 
 /// Seed streams derived from a run's seed (see envs::derive_seed).
 enum SeedStream : uint64_t { kTrainEnv = 1, kEvalEnvs = 2, kReference = 3 };
@@ -30,28 +39,90 @@ constexpr int kReferenceEpisodes = 100;
 
 using Clock = std::chrono::steady_clock;
 
+bool contains(const std::vector<uint64_t>& seeds, uint64_t seed) {
+  return std::find(seeds.begin(), seeds.end(), seed) != seeds.end();
+}
+
+std::string seed_dir(const std::string& out_dir, uint64_t seed) {
+  return (fs::path(out_dir) / ("seed_" + std::to_string(seed))).string();
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "";
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 double reference_return(methods::Method& method, const envs::VectorEnv::Factory& make,
                         uint64_t seed) {
   return eval::evaluate_greedy(method, make, {kReferenceEpisodes, seed, 1}).mean;
 }
 
-std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& config,
+std::string shape_text(const std::vector<int64_t>& shape) {
+  std::string text = "[";
+  for (size_t i = 0; i < shape.size(); ++i) text += (i ? ", " : "") + std::to_string(shape[i]);
+  return text + "]";
+}
+
+/// A dataset recorded on the config's env by name but with other spaces (edited metadata, another
+/// version of the env) would reach the networks with rows of the wrong size.
+void require_same_spaces(const std::string& dataset_dir, const envs::EnvSpec& recorded,
+                         const envs::EnvSpec& env) {
+  const auto& a = recorded.observation_space;
+  const auto& b = env.observation_space;
+  if (a.shape != b.shape || a.dtype != b.dtype)
+    throw InputError(dataset_dir + ": dataset observations are " + envs::to_string(a.dtype) + " " +
+                     shape_text(a.shape) + ", " + env.name + " observes " +
+                     envs::to_string(b.dtype) + " " + shape_text(b.shape));
+  if (recorded.num_actions != env.num_actions)
+    throw InputError(dataset_dir + ": dataset has " + std::to_string(recorded.num_actions) +
+                     " actions, " + env.name + " has " + std::to_string(env.num_actions));
+}
+
+/// What a seed's run needs from the experiment around it.
+struct SeedHooks {
+  std::string step1_checkpoint;         ///< resume: load instead of training step 1
+  std::function<void()> offline_saved;  ///< after the offline checkpoint is on disk
+  std::function<void(const std::vector<CurveRow>&)> rows_changed;  ///< flush curves.csv
+};
+
+std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
                                    const envs::VectorEnv::Factory& make,
                                    const data::TransitionSplit& demos, uint64_t seed,
-                                   const std::string& out_dir, std::vector<CurveRow>& all_rows) {
-  namespace fs = std::filesystem;
+                                   const std::string& out_dir, std::vector<CurveRow>& all_rows,
+                                   const SeedHooks& hooks) {
   const auto start = Clock::now();
-  const std::string run_dir = (fs::path(out_dir) / ("seed_" + std::to_string(seed))).string();
-  fs::create_directories(run_dir);
+  const std::string run_dir = seed_dir(out_dir, seed);
+  std::error_code ec;
+  fs::create_directories(run_dir, ec);
+  if (ec) throw InputError(run_dir + ": cannot create: " + ec.message());
+  config::ExperimentConfig config = base_config;
+  if (!hooks.step1_checkpoint.empty()) config.ilpo.step1_checkpoint = hooks.step1_checkpoint;
   auto train_env = make();
   auto method = make_method(config, train_env->spec(), demos, seed, run_dir);
+  if (auto* ilpo = dynamic_cast<methods::IlpoMethod*>(method.get()))
+    // Throwing out of step 1 is safe: the half-trained method is discarded with its seed.
+    ilpo->set_epoch_callback([](const methods::Step1EpochStats&) { throw_if_interrupted(); });
+  throw_if_interrupted();
   method->train_offline();
+  throw_if_interrupted();
+  if (hooks.step1_checkpoint.empty()) {
+    // Saved now, so that an interrupted step 2 resumes without training step 1 again. Only
+    // step 1: a step-2 file with an untrained remap would look like a usable policy.
+    if (auto* ilpo = dynamic_cast<methods::IlpoMethod*>(method.get()))
+      ilpo->save_step1((fs::path(run_dir) / methods::IlpoMethod::kStep1CheckpointFile).string());
+    hooks.offline_saved();
+  }
 
   std::vector<CurveRow> rows;
   const uint64_t eval_seed = envs::derive_seed(seed, kEvalEnvs);
   auto evaluate = [&](int64_t interactions) {
     const eval::GreedyEvalResult result =
         eval::evaluate_greedy(*method, make, {config.schedule.eval_episodes, eval_seed, 1});
+    methods::require_finite(
+        result.mean, "the evaluation return at " + std::to_string(interactions) + " interactions");
     CurveRow row;
     row.env = config.env.name;
     row.method = config.method;
@@ -64,7 +135,7 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& config,
     row.metrics = method->metrics();
     rows.push_back(row);
     all_rows.push_back(row);
-    write_file_atomically((fs::path(out_dir) / "curves.csv").string(), to_csv(all_rows));
+    hooks.rows_changed(all_rows);
     spdlog::info("{} seed {} interactions {:>5}: return {:8.2f} ± {:.2f}", config.method, seed,
                  interactions, result.mean, result.std);
   };
@@ -74,6 +145,7 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& config,
   envs::Observation observation = train_env->reset(envs::derive_seed(seed, kTrainEnv));
   ProgressLine progress(config.method + " seed " + std::to_string(seed), budget, "interactions");
   for (int64_t t = 0; t < budget; ++t) {
+    throw_if_interrupted();
     if (t % config.schedule.eval_every == 0) evaluate(t);
     progress.update(t, "return " + std::to_string(static_cast<int>(rows.back().return_mean)));
     const int action = method->act_online(*train_env, observation);
@@ -84,6 +156,7 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& config,
     else
       observation = result.observation;
   }
+  throw_if_interrupted();
   // The final point; methods that do not learn online get a flat curve with the same x-axis.
   if (method->learns_online()) {
     evaluate(budget);
@@ -98,21 +171,84 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& config,
       rows.push_back(copy);
       all_rows.push_back(copy);
     }
-    write_file_atomically((fs::path(out_dir) / "curves.csv").string(), to_csv(all_rows));
+    hooks.rows_changed(all_rows);
   }
   method->save_checkpoint(run_dir);
   return rows;
 }
 
+/// What an earlier run into the same directory left that this one may reuse.
+struct ResumeState {
+  std::vector<uint64_t> trusted_step1;  ///< seeds whose ilpo_step1.pt the earlier run wrote
+  std::vector<uint64_t> finished;       ///< seeds whose rows below are final
+  std::vector<CurveRow> rows;           ///< of the finished seeds only
+  std::vector<RunSummary> summaries;    ///< of the finished seeds only
+};
+
+ResumeState find_resumable(const std::string& out_dir, const std::string& resolved_yaml,
+                           const RunRecord& fresh) {
+  ResumeState state;
+  const std::string record_path = (fs::path(out_dir) / "run.json").string();
+  const auto old = read_run_record(record_path);
+  if (!old) return state;
+  if (read_text((fs::path(out_dir) / "config.yaml").string()) != resolved_yaml ||
+      old->seeds != fresh.seeds || old->dataset_checksum != fresh.dataset_checksum) {
+    spdlog::info("{} belongs to another config, seeds or dataset: starting afresh", record_path);
+    return state;
+  }
+  for (uint64_t seed : old->step1_saved_seeds)
+    if (fs::is_regular_file(fs::path(seed_dir(out_dir, seed)) /
+                            methods::IlpoMethod::kStep1CheckpointFile))
+      state.trusted_step1.push_back(seed);
+  if (old->finished_seeds.empty()) return state;
+  try {
+    const auto rows = parse_curves_csv(read_text((fs::path(out_dir) / "curves.csv").string()));
+    const auto summaries =
+        parse_summary_csv(read_text((fs::path(out_dir) / "summary.csv").string()));
+    for (uint64_t seed : old->finished_seeds) {
+      const auto has_seed = [seed](const auto& r) { return r.seed == seed; };
+      if (std::none_of(rows.begin(), rows.end(), has_seed) ||
+          std::none_of(summaries.begin(), summaries.end(), has_seed))
+        continue;  // the record says finished but the rows are gone: run it again
+      state.finished.push_back(seed);
+    }
+    for (const auto& r : rows)
+      if (contains(state.finished, r.seed)) state.rows.push_back(r);
+    for (const auto& s : summaries)
+      if (contains(state.finished, s.seed)) state.summaries.push_back(s);
+  } catch (const std::exception& e) {
+    spdlog::warn("{}: cannot take over the finished seeds ({}); running them again", out_dir,
+                 e.what());
+    state.finished.clear();
+    state.rows.clear();
+    state.summaries.clear();
+  }
+  return state;
+}
+
 }  // namespace
 
 ExperimentResult run_experiment(const config::ExperimentConfig& config,
-                                const std::string& resolved_yaml, const std::string& out_dir) {
-  namespace fs = std::filesystem;
+                                const std::string& resolved_yaml, const std::string& out_dir,
+                                const RunContext& context) {
   const envs::VectorEnv::Factory make = [&config] {
     return envs::make_env(config.env.name, config.env.params);
   };
   const envs::EnvSpec spec = make()->spec();
+  // Found here rather than when the seed's step 1 starts, so that no results are written.
+  if (config.method == "ilpo" && !config.ilpo.step1_checkpoint.empty() &&
+      !fs::is_regular_file(config.ilpo.step1_checkpoint))
+    throw InputError("ilpo.step1_checkpoint '" + config.ilpo.step1_checkpoint +
+                     "': no such checkpoint file");
+
+  RunRecord record;
+  record.started = utc_now_iso8601();
+  record.config_path = (fs::path(out_dir) / "config.yaml").string();
+  record.source_config_path = context.source_config_path;
+  record.overrides = context.overrides;
+  record.seeds = config.seeds;
+  record.threads = config.threads;
+  describe_build_and_host(record);
 
   // Load demonstrations before writing anything, so a bad dataset leaves no results behind.
   data::TransitionSplit demos;
@@ -125,22 +261,45 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
     if (dataset.metadata().env_spec.name != spec.name)
       throw InputError(dataset_dir + ": dataset was recorded on " +
                        dataset.metadata().env_spec.name + ", the config's env is " + spec.name);
+    require_same_spaces(dataset_dir, dataset.metadata().env_spec, spec);
     demos = data::split_by_episode(dataset, {config.demos.validation_fraction, config.demos.seed});
     if (dataset.metadata().provenance.expert_clean_return) {
       expert_return = *dataset.metadata().provenance.expert_clean_return;
       expert_return_known = true;
     }
-    spdlog::info("demonstrations {}: {} train / {} validation transitions", dataset_dir,
-                 demos.train.size(), demos.validation.size());
+    record.dataset_id = dataset.metadata().provenance.dataset_id;
+    record.dataset_path = dataset_dir;
+    record.dataset_checksum = dataset_checksum(dataset_dir);
+    spdlog::info("demonstrations {} ({}): {} train / {} validation transitions", dataset_dir,
+                 record.dataset_checksum, demos.train.size(), demos.validation.size());
   }
+  throw_if_interrupted();  // nothing written yet: nothing to record
 
+  ResumeState resume = find_resumable(out_dir, resolved_yaml, record);
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw InputError("--out '" + out_dir + "': " + ec.message());
+  const std::string record_path = (fs::path(out_dir) / "run.json").string();
   write_file_atomically((fs::path(out_dir) / "config.yaml").string(), resolved_yaml);
+  record.step1_saved_seeds = resume.trusted_step1;
+  record.finished_seeds = resume.finished;
+  write_file_atomically(record_path, to_json(record));
 
+  // From here on every way out leaves run.json saying how the run ended.
+  auto finish_record = [&](const std::string& status, const std::string& reason) {
+    record.status = status;
+    record.reason = reason;
+    record.ended = utc_now_iso8601();
+    try {
+      write_file_atomically(record_path, to_json(record));
+    } catch (const std::exception& e) {
+      // Reported, but the original error is the one that explains the run's end.
+      spdlog::error("{}", e.what());
+    }
+  };
   ExperimentResult result;
-  {
+  uint64_t current_seed = 0;
+  try {
     methods::RandomMethod random(spec.num_actions, envs::derive_seed(0, kReference));
     result.random_return = reference_return(random, make, envs::derive_seed(0, kReference));
     const auto experts = envs::expert_names(spec.name);
@@ -151,14 +310,65 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
       expert_return = reference_return(expert, make, envs::derive_seed(0, kReference));
     }
     result.expert_return = expert_return;
-  }
+    throw_if_interrupted();
 
-  for (const uint64_t seed : config.seeds) {
-    const auto rows = run_one_seed(config, make, demos, seed, out_dir, result.rows);
-    result.summaries.push_back(summarize(rows, result.expert_return, result.random_return));
-    spdlog::info("{}", describe(result.summaries.back()));
-    write_file_atomically((fs::path(out_dir) / "summary.csv").string(), to_csv(result.summaries));
+    const std::string curves_path = (fs::path(out_dir) / "curves.csv").string();
+    const std::string summary_path = (fs::path(out_dir) / "summary.csv").string();
+    for (const uint64_t seed : config.seeds) {
+      current_seed = seed;
+      if (contains(resume.finished, seed)) {
+        for (const auto& row : resume.rows)
+          if (row.seed == seed) result.rows.push_back(row);
+        for (const auto& s : resume.summaries)
+          if (s.seed == seed) result.summaries.push_back(s);
+        result.resumed_seeds.push_back(seed);
+        spdlog::info("seed {}: finished by an earlier run, rows kept", seed);
+        continue;
+      }
+      SeedHooks hooks;
+      if (config.method == "ilpo" && contains(resume.trusted_step1, seed)) {
+        hooks.step1_checkpoint =
+            (fs::path(seed_dir(out_dir, seed)) / methods::IlpoMethod::kStep1CheckpointFile)
+                .string();
+        spdlog::info("seed {}: resuming from the step 1 saved by an earlier run", seed);
+      }
+      hooks.offline_saved = [&, seed] {
+        if (fs::is_regular_file(fs::path(seed_dir(out_dir, seed)) /
+                                methods::IlpoMethod::kStep1CheckpointFile) &&
+            !contains(record.step1_saved_seeds, seed)) {
+          record.step1_saved_seeds.push_back(seed);
+          write_file_atomically(record_path, to_json(record));
+        }
+      };
+      hooks.rows_changed = [&](const std::vector<CurveRow>& rows) {
+        write_file_atomically(curves_path, to_csv(rows));
+      };
+      const auto rows = run_one_seed(config, make, demos, seed, out_dir, result.rows, hooks);
+      result.summaries.push_back(summarize(rows, result.expert_return, result.random_return));
+      spdlog::info("{}", describe(result.summaries.back()));
+      write_file_atomically(summary_path, to_csv(result.summaries));
+      record.finished_seeds.push_back(seed);
+      write_file_atomically(record_path, to_json(record));
+    }
+    // A run whose every seed was taken over still gets complete files.
+    write_file_atomically(curves_path, to_csv(result.rows));
+    write_file_atomically(summary_path, to_csv(result.summaries));
+  } catch (const Interrupted& e) {
+    finish_record("interrupted", std::string(e.what()) + " during seed " +
+                                     std::to_string(current_seed) +
+                                     "; run the same command again to resume");
+    throw;
+  } catch (const methods::DivergenceError& e) {
+    finish_record("diverged", "seed " + std::to_string(current_seed) + ": " + e.what());
+    throw methods::DivergenceError(record.reason);  // the seed included
+  } catch (const std::exception& e) {
+    finish_record("failed", "seed " + std::to_string(current_seed) + ": " + e.what());
+    throw;
   }
+  // Unlike the error paths above, a finished run whose record cannot be written is a failure.
+  record.status = "finished";
+  record.ended = utc_now_iso8601();
+  write_file_atomically(record_path, to_json(record));
   return result;
 }
 

@@ -1,11 +1,36 @@
 #pragma once
 /// Runs one experiment config: every seed of one method on one environment, writing into the
 /// results directory
+///   run.json      the run record (run_record.h): status, build, dataset checksum, host, times
 ///   config.yaml   the resolved config (every default filled in)
 ///   curves.csv    one row per evaluation of every seed (rewritten atomically after each)
-///   summary.csv   one row per seed: final and best return, interactions to the expert's return
-///   seed_S/       per-seed checkpoints (methods that have networks)
+///   summary.csv   one row per finished seed: final and best return, interactions to the expert
+///   seed_S/       per-seed checkpoints (methods that have networks); ILPO's ilpo_step1.pt is
+///                 written as soon as step 1 ends, ilpo_step2.pt when the seed finishes
+/// Every file is written to a temporary name and renamed, so each only ever holds complete rows.
+///
+/// How a run ends (the `ilpo run` exit status in brackets): finished (0); bad input found before
+/// anything is written, or any file that cannot be written (2, InputError); SIGINT or SIGTERM,
+/// polled between interactions, between step-1 epochs and between phases (130 / 143,
+/// Interrupted); a method's DivergenceError or a non-finite evaluation return (3); anything else
+/// (1). Except for bad input found up front, run.json records the status and a one-line reason,
+/// and the exception is rethrown for the command line to report. A diverged seed stops the run:
+/// later seeds are not started.
+///
+/// Resume rule. A run into a directory whose run.json belongs to the same run — the same
+/// resolved config.yaml text, the same seeds and (when demonstrations are used) the same dataset
+/// checksum — continues it instead of starting afresh:
+///   - seeds listed in finished_seeds keep their rows of curves.csv and summary.csv and are not
+///     run again;
+///   - an unfinished seed whose seed_S/ilpo_step1.pt this run wrote (step1_saved_seeds) loads it
+///     (ILPO's step1_checkpoint) instead of training step 1 again, then runs step 2 from its
+///     start; its partial rows are dropped.
+/// ILPO's step 2 draws only from its own seeded streams (exploration, replay) and its networks
+/// are initialised before step 1, so a resumed seed's curve equals an uninterrupted one in every
+/// column but wall_seconds. Anything else in the directory (no run.json, another config, a
+/// damaged record or CSV) starts afresh and trusts none of the old checkpoints.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -19,11 +44,19 @@ struct ExperimentResult {
   std::vector<RunSummary> summaries;
   double expert_return = 0.0;  ///< NaN when the env has no expert to measure
   double random_return = 0.0;
+  std::vector<uint64_t> resumed_seeds;  ///< finished seeds taken over from an earlier run
+};
+
+/// Where the config came from, recorded in run.json.
+struct RunContext {
+  std::string source_config_path;  ///< "" for the built-in defaults
+  std::vector<std::string> overrides;
 };
 
 /// `resolved_yaml` is written as config.yaml. Throws ilpo::InputError for bad input (datasets,
-/// unwritable output) before any result is written where it can.
+/// unwritable output) before any result is written where it can; see above for the rest.
 ExperimentResult run_experiment(const config::ExperimentConfig& config,
-                                const std::string& resolved_yaml, const std::string& out_dir);
+                                const std::string& resolved_yaml, const std::string& out_dir,
+                                const RunContext& context = {});
 
 }  // namespace ilpo::runner

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 namespace ilpo::runner {
 
@@ -14,6 +16,64 @@ std::string number(double v) {
   std::snprintf(buffer, sizeof buffer, "%.10g", v);
   return buffer;
 }
+std::vector<std::string> split_fields(const std::string& line) {
+  std::vector<std::string> fields;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = line.find(',', start);
+    fields.push_back(line.substr(start, comma == std::string::npos ? comma : comma - start));
+    if (comma == std::string::npos) return fields;
+    start = comma + 1;
+  }
+}
+
+std::vector<std::vector<std::string>> csv_lines(const std::string& text, const std::string& header,
+                                                size_t fixed_columns, size_t* columns) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind(header, 0) != 0)
+    throw std::runtime_error("line 1 is not the header \"" + header + "...\"");
+  *columns = split_fields(line).size();
+  std::vector<std::vector<std::string>> rows;
+  for (int number = 2; std::getline(in, line); ++number) {
+    auto fields = split_fields(line);
+    if (fields.size() != *columns || fields.size() < fixed_columns)
+      throw std::runtime_error("line " + std::to_string(number) + " has " +
+                               std::to_string(fields.size()) + " fields, expected " +
+                               std::to_string(*columns));
+    rows.push_back(std::move(fields));
+  }
+  return rows;
+}
+
+double parse_double(const std::string& s) {
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || *end != '\0') throw std::runtime_error("'" + s + "' is not a number");
+  return v;
+}
+
+int64_t parse_int(const std::string& s) {
+  char* end = nullptr;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  if (s.empty() || *end != '\0') throw std::runtime_error("'" + s + "' is not an integer");
+  return v;
+}
+
+uint64_t parse_uint(const std::string& s) {
+  char* end = nullptr;
+  const unsigned long long v = std::strtoull(s.c_str(), &end, 10);
+  if (s.empty() || s[0] == '-' || *end != '\0')
+    throw std::runtime_error("'" + s + "' is not a seed");
+  return v;
+}
+
+constexpr const char* kCurveHeader =
+    "env,method,seed,interactions,return_mean,return_std,episodes,wall_seconds";
+constexpr const char* kSummaryHeader =
+    "env,method,seed,final_return,best_return,interactions_to_expert,expert_return,random_"
+    "return,final_score";
+
 double score(double r, double expert, double random) {
   const double span = expert - random;
   if (std::isnan(expert) || std::fabs(span) < 1e-12)
@@ -29,7 +89,7 @@ std::string to_csv(const std::vector<CurveRow>& rows) {
       if (std::find(metric_names.begin(), metric_names.end(), m.name) == metric_names.end())
         metric_names.push_back(m.name);
   std::ostringstream out;
-  out << "env,method,seed,interactions,return_mean,return_std,episodes,wall_seconds";
+  out << kCurveHeader;
   for (const auto& name : metric_names) out << "," << name;
   out << "\n";
   for (const auto& row : rows) {
@@ -44,6 +104,31 @@ std::string to_csv(const std::vector<CurveRow>& rows) {
     out << "\n";
   }
   return out.str();
+}
+
+std::vector<CurveRow> parse_curves_csv(const std::string& text) {
+  size_t columns = 0;
+  const auto lines = csv_lines(text, kCurveHeader, 8, &columns);
+  std::istringstream header_in(text);
+  std::string header;
+  std::getline(header_in, header);
+  const auto names = split_fields(header);
+  std::vector<CurveRow> rows;
+  for (const auto& f : lines) {
+    CurveRow row;
+    row.env = f[0];
+    row.method = f[1];
+    row.seed = parse_uint(f[2]);
+    row.interactions = parse_int(f[3]);
+    row.return_mean = parse_double(f[4]);
+    row.return_std = parse_double(f[5]);
+    row.episodes = static_cast<int>(parse_int(f[6]));
+    row.wall_seconds = parse_double(f[7]);
+    for (size_t c = 8; c < columns; ++c)
+      if (!f[c].empty()) row.metrics.push_back({names[c], parse_double(f[c])});
+    rows.push_back(std::move(row));
+  }
+  return rows;
 }
 
 RunSummary summarize(const std::vector<CurveRow>& rows, double expert_return,
@@ -68,14 +153,32 @@ RunSummary summarize(const std::vector<CurveRow>& rows, double expert_return,
 
 std::string to_csv(const std::vector<RunSummary>& summaries) {
   std::ostringstream out;
-  out << "env,method,seed,final_return,best_return,interactions_to_expert,expert_return,random_"
-         "return,final_score\n";
+  out << kSummaryHeader << "\n";
   for (const auto& s : summaries)
     out << s.env << "," << s.method << "," << s.seed << "," << number(s.final_return) << ","
         << number(s.best_return) << "," << s.interactions_to_expert << ","
         << number(s.expert_return) << "," << number(s.random_return) << "," << number(s.final_score)
         << "\n";
   return out.str();
+}
+
+std::vector<RunSummary> parse_summary_csv(const std::string& text) {
+  size_t columns = 0;
+  std::vector<RunSummary> summaries;
+  for (const auto& f : csv_lines(text, kSummaryHeader, 9, &columns)) {
+    RunSummary s;
+    s.env = f[0];
+    s.method = f[1];
+    s.seed = parse_uint(f[2]);
+    s.final_return = parse_double(f[3]);
+    s.best_return = parse_double(f[4]);
+    s.interactions_to_expert = parse_int(f[5]);
+    s.expert_return = parse_double(f[6]);
+    s.random_return = parse_double(f[7]);
+    s.final_score = parse_double(f[8]);
+    summaries.push_back(std::move(s));
+  }
+  return summaries;
 }
 
 std::string describe(const RunSummary& s) {

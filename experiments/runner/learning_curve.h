@@ -40,8 +40,15 @@ struct RunSummary {
   double final_score = 0.0;  ///< (R - R_random) / (R_expert - R_random)
 };
 
+/// Reads back what to_csv(rows) wrote (a resumed run keeps its finished seeds' rows this way):
+/// to_csv(parse_curves_csv(to_csv(rows))) == to_csv(rows). An empty metric cell means the row
+/// has no such metric. Throws std::runtime_error naming the line when the text is not such a CSV.
+std::vector<CurveRow> parse_curves_csv(const std::string& text);
+
 RunSummary summarize(const std::vector<CurveRow>& rows, double expert_return, double random_return);
 std::string to_csv(const std::vector<RunSummary>& summaries);
+/// Reads back what to_csv(summaries) wrote; throws std::runtime_error like parse_curves_csv.
+std::vector<RunSummary> parse_summary_csv(const std::string& text);
 std::string describe(const RunSummary& summary);
 
 }  // namespace ilpo::runner

@@ -1,0 +1,2 @@
+# expect: the seed list is empty
+seeds: []

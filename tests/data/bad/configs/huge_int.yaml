@@ -1,0 +1,3 @@
+# expect: ilpo.epochs
+ilpo:
+  epochs: 99999999999999999999

@@ -1,0 +1,3 @@
+# expect: ilpo.lr
+ilpo:
+  lr: .nan

@@ -1,0 +1,2 @@
+# expect: 'seeds'
+seeds: [0, -1]

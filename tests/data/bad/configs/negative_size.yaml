@@ -1,0 +1,3 @@
+# expect: demos.generate.steps
+demos:
+  generate: {steps: -100}

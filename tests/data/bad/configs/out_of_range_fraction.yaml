@@ -1,0 +1,3 @@
+# expect: demos.validation_fraction
+demos:
+  validation_fraction: 1.5

@@ -1,0 +1,4 @@
+# expect: YAML syntax error
+method: ilpo
+env: {name: CartPole-v1
+seeds: 1

@@ -1,0 +1,3 @@
+# expect: YAML syntax error
+env:
+	name: CartPole-v1

@@ -1,0 +1,3 @@
+# expect: expected a map
+- method: ilpo
+- seeds: 1

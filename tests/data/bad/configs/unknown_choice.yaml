@@ -1,0 +1,3 @@
+# expect: ilpo.label_distance
+ilpo:
+  label_distance: manhattan

@@ -1,0 +1,3 @@
+# expect: unknown environment 'CartPole-v9'
+env:
+  name: CartPole-v9

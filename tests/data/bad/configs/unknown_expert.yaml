@@ -1,0 +1,3 @@
+# expect: unknown expert 'oracle'
+demos:
+  generate: {expert: oracle}

@@ -1,0 +1,3 @@
+# expect: unknown key 'learning_rate'
+method: ilpo
+learning_rate: 0.1

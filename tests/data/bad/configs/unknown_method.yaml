@@ -1,0 +1,2 @@
+# expect: got dqn
+method: dqn

@@ -1,0 +1,4 @@
+# expect: unknown key 'ilpo.epoch'
+ilpo:
+  epochs: 2
+  epoch: 3

@@ -1,0 +1,3 @@
+# expect: ilpo.normalize
+ilpo:
+  normalize: maybe

@@ -1,0 +1,3 @@
+# expect: expected an integer
+ilpo:
+  epochs: five

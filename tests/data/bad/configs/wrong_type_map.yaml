@@ -1,0 +1,2 @@
+# expect: key 'env'
+env: CartPole-v1

@@ -1,0 +1,3 @@
+# expect: ilpo.batch_size
+ilpo:
+  batch_size: 0

@@ -1,0 +1,2 @@
+# expect: seed count
+seeds: 0
