@@ -46,15 +46,16 @@ ConfigTree::ConfigTree() : source_("<defaults>") {
   for (const auto& key : config_schema()) values_[key.path] = YAML::Load(key.default_yaml);
 }
 
-ConfigTree ConfigTree::load_file(const std::string& path) {
+ConfigTree ConfigTree::load_file(const std::string& path, SweepBlock sweep) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open config file");
   std::stringstream text;
   text << in.rdbuf();
-  return load_string(text.str(), path);
+  return load_string(text.str(), path, sweep);
 }
 
-ConfigTree ConfigTree::load_string(const std::string& yaml_text, const std::string& source) {
+ConfigTree ConfigTree::load_string(const std::string& yaml_text, const std::string& source,
+                                   SweepBlock sweep) {
   ConfigTree tree;
   tree.source_ = source;
   YAML::Node root;
@@ -66,6 +67,18 @@ ConfigTree ConfigTree::load_string(const std::string& yaml_text, const std::stri
   }
   if (root.IsNull()) return tree;  // an empty file: all defaults
   if (!root.IsMap()) throw InputError(source + ": expected a map of config keys at the top level");
+  if (const YAML::Node block = root["sweep"]) {
+    if (sweep == SweepBlock::Reject) {
+      YAML::Node key_node;
+      for (const auto& item : root)
+        if (item.first.Scalar() == "sweep") key_node = item.first;
+      throw InputError(where(source, key_node) +
+                       ": this config holds a sweep block: run it with `ilpo sweep " + source +
+                       "` (or remove the block to run the base config)");
+    }
+    tree.sweep_block_ = block;  // not cloned: a clone loses the line numbers errors cite
+    root.remove("sweep");
+  }
   tree.walk(root, "");
   return tree;
 }
@@ -158,7 +171,10 @@ void ConfigTree::set(const std::string& key, const YAML::Node& node, const std::
                            scalar_text(item.second));
       break;
   }
-  values_[key] = YAML::Clone(node);
+  // Replace the handle rather than assign through it: yaml-cpp's operator= writes into the node
+  // the handle refers to, which a copied ConfigTree shares with its original.
+  values_.erase(key);
+  values_.emplace(key, YAML::Clone(node));
 }
 
 void ConfigTree::apply_override(const std::string& assignment) {
@@ -172,19 +188,24 @@ void ConfigTree::apply_override(const std::string& assignment) {
   } catch (const YAML::ParserException& e) {
     throw InputError("--set '" + assignment + "': value is not valid YAML: " + e.msg);
   }
+  apply_value(key, node, "--set");
+}
+
+void ConfigTree::apply_value(const std::string& key, const YAML::Node& node,
+                             const std::string& at) {
   // env.params.NAME=value sets one entry of a map-typed key.
   for (const auto& k : config_schema()) {
     if (k.type == KeyType::StringMap && key.rfind(k.path + ".", 0) == 0) {
       YAML::Node map = YAML::Clone(values_[k.path]);
       if (!map.IsMap()) map = YAML::Node(YAML::NodeType::Map);
       map[key.substr(k.path.size() + 1)] = node;
-      set(k.path, map, "--set");
+      set(k.path, map, at);
       return;
     }
   }
   if (!find_key(key))
-    throw InputError("--set: unknown key '" + key + "'; did you mean '" + nearest_key(key) + "'?");
-  set(key, node, "--set");
+    throw InputError(at + ": unknown key '" + key + "'; did you mean '" + nearest_key(key) + "'?");
+  set(key, node, at);
 }
 
 const YAML::Node& ConfigTree::value(const std::string& key) const {

@@ -2,6 +2,11 @@
 /// An experiment config as read from YAML: validated against the schema, with `--set`
 /// overrides applied and every default filled in. Errors are ilpo::InputError with one line that
 /// names the file (and line), the key, and what was expected.
+///
+/// A top-level `sweep:` block (experiments/sweep/sweep_spec.h, docs/sweeps.md) is not a config
+/// key: loading with SweepBlock::Reject (what `ilpo run` does) refuses a config that holds one,
+/// so a sweep is never silently run as its base config; SweepBlock::Extract keeps the block aside,
+/// unvalidated, for `ilpo sweep`.
 
 #include <yaml-cpp/yaml.h>
 
@@ -14,18 +19,24 @@
 
 namespace ilpo::config {
 
+enum class SweepBlock { Reject, Extract };
+
 class ConfigTree {
  public:
   /// Defaults only.
   ConfigTree();
   /// Reads and validates `path`.
-  static ConfigTree load_file(const std::string& path);
+  static ConfigTree load_file(const std::string& path, SweepBlock sweep = SweepBlock::Reject);
   /// Validates YAML text; `source` names it in errors.
-  static ConfigTree load_string(const std::string& yaml_text, const std::string& source);
+  static ConfigTree load_string(const std::string& yaml_text, const std::string& source,
+                                SweepBlock sweep = SweepBlock::Reject);
 
   /// Applies "key=value" where value is YAML (`seeds=[1,2]`, `seeds=5`, `ilpo.epochs=3`,
   /// `env.params.max_episode_steps=100`).
   void apply_override(const std::string& assignment);
+  /// Sets `key` (a schema key or env.params.NAME) to a YAML value, validated like a file's;
+  /// `where` starts every error message (e.g. "sweep.yaml:7: sweep.grid").
+  void apply_value(const std::string& key, const YAML::Node& value, const std::string& where);
 
   int64_t get_int(const std::string& key) const;
   double get_double(const std::string& key) const;
@@ -37,6 +48,8 @@ class ConfigTree {
   /// The resolved config as nested YAML (written next to the results).
   std::string to_yaml() const;
   const std::string& source() const { return source_; }
+  /// The `sweep:` block as written (a null node when there is none or it was rejected).
+  const YAML::Node& sweep_block() const { return sweep_block_; }
 
  private:
   void set(const std::string& key, const YAML::Node& value, const std::string& where);
@@ -45,6 +58,7 @@ class ConfigTree {
 
   std::string source_;
   std::map<std::string, YAML::Node> values_;
+  YAML::Node sweep_block_;
 };
 
 }  // namespace ilpo::config

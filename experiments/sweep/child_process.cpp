@@ -1,0 +1,92 @@
+#include "experiments/sweep/child_process.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+#include "envs/input_error.h"
+
+extern char** environ;
+
+namespace ilpo::sweep {
+
+namespace {
+
+std::string self_executable() {
+  char buffer[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buffer, sizeof buffer - 1);
+  if (n <= 0) throw std::runtime_error("cannot resolve /proc/self/exe");
+  return std::string(buffer, static_cast<size_t>(n));
+}
+
+/// The environment with every thread-count variable forced to 1: runs in parallel processes
+/// must not each spawn one thread per core.
+std::vector<std::string> child_environment() {
+  static const char* const kThreadVariables[] = {"OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS",
+                                                 "MKL_NUM_THREADS"};
+  std::vector<std::string> env;
+  for (char** e = environ; *e; ++e) {
+    const std::string entry = *e;
+    bool replaced = false;
+    for (const char* name : kThreadVariables)
+      replaced = replaced || entry.rfind(std::string(name) + "=", 0) == 0;
+    if (!replaced) env.push_back(entry);
+  }
+  for (const char* name : kThreadVariables) env.push_back(std::string(name) + "=1");
+  return env;
+}
+
+}  // namespace
+
+pid_t start_child(const std::vector<std::string>& args, const std::string& log_path) {
+  // Everything the child needs is prepared before fork: between fork and exec only
+  // async-signal-safe calls are made.
+  const std::string exe = self_executable();
+  std::vector<std::string> argv_text = {exe};
+  argv_text.insert(argv_text.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  std::vector<std::string> env_text = child_environment();
+  std::vector<char*> envp;
+  for (auto& e : env_text) envp.push_back(e.data());
+  envp.push_back(nullptr);
+
+  const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (log < 0) throw InputError(log_path + ": cannot create log file: " + std::strerror(errno));
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(log);
+    throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+  }
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(127);  // the sweep died before prctl took effect
+    const int null_in = ::open("/dev/null", O_RDONLY);
+    if (null_in >= 0) ::dup2(null_in, STDIN_FILENO);
+    ::dup2(log, STDOUT_FILENO);
+    ::dup2(log, STDERR_FILENO);
+    ::execve(exe.c_str(), argv.data(), envp.data());
+    static const char kMessage[] = "ilpo sweep: error: cannot execute the ilpo binary\n";
+    [[maybe_unused]] const ssize_t ignored = ::write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
+    ::_exit(127);
+  }
+  ::close(log);
+  return pid;
+}
+
+ChildExit decode_wait_status(int status) {
+  ChildExit exit;
+  if (WIFEXITED(status)) exit.exit_code = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) exit.signal = WTERMSIG(status);
+  return exit;
+}
+
+}  // namespace ilpo::sweep

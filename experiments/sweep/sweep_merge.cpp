@@ -1,0 +1,104 @@
+#include "experiments/sweep/sweep_merge.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "envs/input_error.h"
+#include "experiments/runner/atomic_file.h"
+#include "experiments/sweep/file_lock.h"
+#include "experiments/sweep/run_record.h"
+
+namespace ilpo::sweep {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> split(const std::string& line) {
+  // The runner writes plain numbers and names: no field is ever quoted.
+  std::vector<std::string> fields;
+  std::stringstream in(line);
+  for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+/// A merged table: the columns after the sweep's own, and each row by column name.
+struct Table {
+  std::vector<std::string> columns;
+  std::vector<std::pair<const SweepRun*, std::map<std::string, std::string>>> rows;
+
+  void append_file(const SweepRun& run, const fs::path& csv) {
+    std::ifstream in(csv);
+    if (!in)
+      throw InputError(csv.string() + ": missing, although the run's record says it finished");
+    std::string line;
+    if (!std::getline(in, line)) return;
+    const std::vector<std::string> header = split(line);
+    for (const auto& name : header)
+      if (std::find(columns.begin(), columns.end(), name) == columns.end()) columns.push_back(name);
+    while (std::getline(in, line)) {
+      if (line.empty()) continue;
+      const std::vector<std::string> fields = split(line);
+      std::map<std::string, std::string> row;
+      for (size_t i = 0; i < header.size() && i < fields.size(); ++i) row[header[i]] = fields[i];
+      rows.emplace_back(&run, std::move(row));
+    }
+  }
+
+  std::string to_csv(const std::vector<std::string>& swept_keys) const {
+    // `method` and `env.name` already have the runner's own columns (method, env): not twice.
+    std::vector<size_t> written;
+    for (size_t k = 0; k < swept_keys.size(); ++k)
+      if (swept_keys[k] != "method" && swept_keys[k] != "env.name") written.push_back(k);
+    std::ostringstream out;
+    out << "run";
+    for (const size_t k : written) out << "," << csv_field(swept_keys[k]);
+    for (const auto& name : columns) out << "," << name;
+    out << "\n";
+    for (const auto& [run, row] : rows) {
+      out << run->id;
+      for (const size_t k : written) out << "," << csv_field(run->swept_values[k]);
+      for (const auto& name : columns) {
+        const auto it = row.find(name);
+        out << "," << (it == row.end() ? "" : it->second);
+      }
+      out << "\n";
+    }
+    return out.str();
+  }
+};
+
+}  // namespace
+
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+MergeResult merge_results(const Sweep& sweep, const std::string& out_dir) {
+  const FileLock lock = FileLock::acquire((fs::path(out_dir) / "merge.lock").string());
+  Table curves, summaries;
+  MergeResult result;
+  for (const auto& run : sweep.runs) {
+    const fs::path run_dir = fs::path(out_dir) / "runs" / run.id;
+    const auto record = read_record(run_dir.string());
+    if (!record || !record->ok()) continue;
+    curves.append_file(run, run_dir / "curves.csv");
+    summaries.append_file(run, run_dir / "summary.csv");
+    ++result.runs;
+  }
+  result.curve_rows = curves.rows.size();
+  runner::write_file_atomically((fs::path(out_dir) / "curves.csv").string(),
+                                curves.to_csv(sweep.swept_keys));
+  runner::write_file_atomically((fs::path(out_dir) / "summary.csv").string(),
+                                summaries.to_csv(sweep.swept_keys));
+  return result;
+}
+
+}  // namespace ilpo::sweep
