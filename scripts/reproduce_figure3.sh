@@ -1,0 +1,3 @@
+#!/usr/bin/env bash
+# The paper's Figure 3 (configs/paper/classic_control.yaml). Usage: scripts/reproduce_figure3.sh [--quick] ...
+exec "$(dirname "$0")/reproduce_figure.sh" classic_control "$@"

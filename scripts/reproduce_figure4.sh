@@ -1,0 +1,3 @@
+#!/usr/bin/env bash
+# The paper's Figure 4 (configs/paper/latent_actions.yaml). Usage: scripts/reproduce_figure4.sh [--quick] ...
+exec "$(dirname "$0")/reproduce_figure.sh" latent_actions "$@"

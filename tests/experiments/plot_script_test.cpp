@@ -1,0 +1,78 @@
+// scripts/plot_curves.py, run headless on a small real curves CSV (three methods, three seeds).
+#include <catch2/catch.hpp>
+
+#include <fstream>
+
+#include "experiments/cli_support.h"
+
+namespace {
+
+const std::string kPython = "/usr/bin/python3";
+
+bool matplotlib_available() {
+  return std::system((kPython + " -c 'import matplotlib' >/dev/null 2>&1").c_str()) == 0;
+}
+
+CommandResult plot(const std::string& args) {
+  const std::string script = std::string(ILPO_TEST_DATA_DIR) + "/../../scripts/plot_curves.py";
+  const std::string command = kPython + " " + script + " " + args + " 2>&1";
+  CommandResult result;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.output.append(buffer.data(), n);
+  const int raw = ::pclose(pipe);
+  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
+  return result;
+}
+
+std::string read_prefix(const std::filesystem::path& path, size_t bytes) {
+  std::ifstream in(path, std::ios::binary);
+  std::string data(bytes, '\0');
+  in.read(data.data(), static_cast<std::streamsize>(bytes));
+  data.resize(static_cast<size_t>(in.gcount()));
+  return data;
+}
+
+}  // namespace
+
+TEST_CASE("plot_curves.py draws a PNG from a curves CSV without a display", "[plot]") {
+  if (!matplotlib_available()) {
+    WARN("skipped: /usr/bin/python3 with matplotlib is not available (scripts/setup.sh)");
+    return;
+  }
+  TempDir dir("plot");
+  const auto png = dir.path / "fig.png";
+  ::unsetenv("DISPLAY");
+  const auto r = plot(data_file("sweep_curves_small.csv") + " --out " + png.string() + " --score");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  REQUIRE(std::filesystem::exists(png));
+  CHECK(std::filesystem::file_size(png) > 10000);  // a real figure, not an empty canvas
+  CHECK(read_prefix(png, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
+  // Only the figure: no temporary file left beside it.
+  CHECK(std::distance(std::filesystem::directory_iterator(dir.path),
+                      std::filesystem::directory_iterator()) == 1);
+}
+
+TEST_CASE("plot_curves.py rejects a file that is not a curves CSV with exit 2 and no output",
+          "[plot]") {
+  if (!matplotlib_available()) {
+    WARN("skipped: /usr/bin/python3 with matplotlib is not available (scripts/setup.sh)");
+    return;
+  }
+  TempDir dir("plot-bad");
+  const auto png = dir.path / "fig.png";
+  const auto r = plot(data_file("golden_README.md") + " --out " + png.string());
+  CHECK(r.status == 2);
+  CHECK(r.output.find("golden_README.md: missing column") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(png));
+
+  const auto unknown = plot(data_file("sweep_curves_small.csv") + " --out " + png.string() +
+                            " --group-by ilpo.latent_actions");
+  CHECK(unknown.status == 2);
+  CHECK(unknown.output.find("ilpo.latent_actions") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(png));
+}
