@@ -71,7 +71,12 @@ const std::vector<ConfigKey>& config_schema() {
 
       {"ilpo.latent_actions", T::Int, "0",
        "|Z|, the number of latent actions; 0: the env's action count", 0, 1024},
-      {"ilpo.net", T::Choice, "mlp", "network family (conv: the paper's image networks)", {}, {},
+      {"ilpo.net",
+       T::Choice,
+       "mlp",
+       "network family (conv: the paper's image networks)",
+       {},
+       {},
        {"mlp", "conv"}},
       {"ilpo.epochs", T::Int, "5",
        "epochs of step 1 over the demonstrations (paper: 1000; its code: 100)", 1, 100000},

@@ -13,10 +13,10 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-inline CommandResult run_ilpo(const std::string& args) {
-  const std::string command = std::string(ILPO_BINARY) + " " + args + " 2>&1";
+/// Runs `command` through the shell, stdout and stderr captured together.
+inline CommandResult run_shell(const std::string& command) {
   CommandResult result;
-  FILE* pipe = ::popen(command.c_str(), "r");
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
   if (!pipe) return result;
   std::array<char, 4096> buffer;
   size_t n;
@@ -25,6 +25,10 @@ inline CommandResult run_ilpo(const std::string& args) {
   const int raw = ::pclose(pipe);
   result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
   return result;
+}
+
+inline CommandResult run_ilpo(const std::string& args) {
+  return run_shell(std::string(ILPO_BINARY) + " " + args);
 }
 
 /// A fresh empty directory under the system temp dir, removed at scope exit.

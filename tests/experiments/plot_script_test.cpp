@@ -15,17 +15,7 @@ bool matplotlib_available() {
 
 CommandResult plot(const std::string& args) {
   const std::string script = std::string(ILPO_TEST_DATA_DIR) + "/../../scripts/plot_curves.py";
-  const std::string command = kPython + " " + script + " " + args + " 2>&1";
-  CommandResult result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    result.output.append(buffer.data(), n);
-  const int raw = ::pclose(pipe);
-  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-  return result;
+  return run_shell(kPython + " " + script + " " + args);
 }
 
 std::string read_prefix(const std::filesystem::path& path, size_t bytes) {

@@ -18,22 +18,9 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-CommandResult shell(const std::string& command) {
-  CommandResult result;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return result;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    result.output.append(buffer.data(), n);
-  const int raw = ::pclose(pipe);
-  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-  return result;
-}
-
 bool slurm_installed() {
   return ::geteuid() == 0 &&
-         shell("command -v sbatch && command -v slurmctld && command -v munged").status == 0;
+         run_shell("command -v sbatch && command -v slurmctld && command -v munged").status == 0;
 }
 
 /// A private cluster for this test process: own directory and ports, stopped at scope exit.
@@ -46,22 +33,22 @@ struct LocalSlurm {
     env = "ILPO_SLURM_DIR=" + dir + " ILPO_SLURM_PORT=" + port + " SLURM_CONF=" + dir +
           "/slurm.conf ";
     const auto r =
-        shell(env + std::string(ILPO_TEST_DATA_DIR) + "/../../scripts/slurm_local.sh start");
+        run_shell(env + std::string(ILPO_TEST_DATA_DIR) + "/../../scripts/slurm_local.sh start");
     INFO(r.output);
     up = r.status == 0;
   }
   ~LocalSlurm() {
-    shell(env + std::string(ILPO_TEST_DATA_DIR) + "/../../scripts/slurm_local.sh stop");
+    run_shell(env + std::string(ILPO_TEST_DATA_DIR) + "/../../scripts/slurm_local.sh stop");
   }
   CommandResult ilpo(const std::string& args) const { return run_ilpo_with_env(env, args); }
   static CommandResult run_ilpo_with_env(const std::string& env, const std::string& args) {
-    return shell(env + std::string(ILPO_BINARY) + " " + args);
+    return run_shell(env + std::string(ILPO_BINARY) + " " + args);
   }
   /// Waits until none of `jobs` (comma-separated ids) is queued or running.
   bool wait_for(const std::string& jobs, int seconds) const {
     const auto deadline = Clock::now() + std::chrono::seconds(seconds);
     while (Clock::now() < deadline) {
-      const auto q = shell(env + "squeue -h -j " + jobs);
+      const auto q = run_shell(env + "squeue -h -j " + jobs);
       if (q.status == 0 && q.output.find_first_not_of(" \n") == std::string::npos) return true;
       std::this_thread::sleep_for(std::chrono::milliseconds(500));
     }
@@ -148,10 +135,10 @@ TEST_CASE("a sweep run as a Slurm job array merges to the same curves as a local
   const auto deadline = Clock::now() + std::chrono::seconds(120);
   bool cancelled = false;
   while (Clock::now() < deadline && !cancelled) {
-    const auto state = shell(slurm.env + "squeue -h -o %T -j " + array2 + "_1");
+    const auto state = run_shell(slurm.env + "squeue -h -o %T -j " + array2 + "_1");
     if (state.output.find("RUNNING") != std::string::npos) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // midway through the run
-      cancelled = shell(slurm.env + "scancel " + array2 + "_1").status == 0;
+      cancelled = run_shell(slurm.env + "scancel " + array2 + "_1").status == 0;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(200));
   }
