@@ -24,6 +24,7 @@
 #include "ilpo/methods/divergence.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
 #include "ilpo/methods/reference_methods.h"
+#include "ilpo/seed_streams.h"
 
 namespace ilpo::runner {
 
@@ -31,8 +32,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Seed streams derived from a run's seed (see envs::derive_seed).
-enum SeedStream : uint64_t { kTrainEnv = 1, kEvalEnvs = 2, kReference = 3 };
+using seed_streams::kEvalEnvs;
+using seed_streams::kReference;
+using seed_streams::kTrainEnv;
 
 /// Episodes that pin down the score's two anchors (R_random, R_expert).
 constexpr int kReferenceEpisodes = 100;

@@ -13,16 +13,9 @@
 #include "ilpo/ensemble/step1_ensemble_trainer.h"
 #include "ilpo/methods/divergence.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
+#include "ilpo/seed_streams.h"
 
 namespace ilpo::ensemble {
-namespace {
-
-// IlpoMethod shuffles step 1 with envs::derive_seed(seed, 101) (kShuffleStream in
-// ilpo_method.cpp). The ensemble tests compare against IlpoMethod itself, so a change there that
-// is not mirrored here fails them.
-constexpr uint64_t kIlpoShuffleStream = 101;
-
-}  // namespace
 
 std::vector<TrainedStep1> train_step1_ensemble(const methods::IlpoOptions& base,
                                                const std::vector<uint64_t>& seeds,
@@ -57,7 +50,7 @@ std::vector<TrainedStep1> train_step1_ensemble(const methods::IlpoOptions& base,
     nets::LatentModel model(model_options);
     model->to(device);
     models.push_back(model);
-    shuffle_seeds.push_back(envs::derive_seed(seed, kIlpoShuffleStream));
+    shuffle_seeds.push_back(envs::derive_seed(seed, seed_streams::kIlpoShuffle));
   }
   methods::Step1Options options;
   options.epochs = base.step1_epochs;

@@ -14,11 +14,10 @@
 #include "ilpo/common/seeding.h"
 #include "ilpo/methods/bc/module_checkpoint.h"
 #include "ilpo/methods/bc/observation_rows.h"
+#include "ilpo/seed_streams.h"
 
 namespace ilpo::methods {
 namespace {
-
-constexpr uint64_t kShuffleStream = 201;  // envs::derive_seed stream of BC's minibatch order
 
 bool has_actions(const data::Transitions& t) {
   return t.size() == 0 || (t.actions.defined() && t.actions.numel() == t.size());
@@ -61,7 +60,7 @@ void BcMethod::train_offline() {
   ClassifierTrainerOptions t;
   t.batch_size = options_.batch_size;
   t.adam = options_.adam;
-  t.seed = envs::derive_seed(options_.seed, kShuffleStream);
+  t.seed = envs::derive_seed(options_.seed, seed_streams::kBcShuffle);
   const auto policy = policy_.ptr();
   const LogitsFunction logits = [policy](const std::vector<torch::Tensor>& in) {
     return policy->forward(in[0]);

@@ -11,12 +11,10 @@
 #include "ilpo/common/seeding.h"
 #include "ilpo/methods/bc/module_checkpoint.h"
 #include "ilpo/methods/bc/observation_rows.h"
+#include "ilpo/seed_streams.h"
 
 namespace ilpo::methods {
 namespace {
-
-// Streams of envs::derive_seed(seed, stream) that BCO draws from (the runner uses others).
-constexpr uint64_t kInverseShuffleStream = 301, kPolicyShuffleStream = 302, kExploreStream = 303;
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
@@ -34,7 +32,7 @@ BcoMethod::BcoMethod(BcoOptions options, envs::EnvSpec spec, data::TransitionSpl
       device_(common::resolve_device(options_.device)),
       obs_shape_(spec_.observation_space.shape),
       buffer_(obs_shape_),
-      explore_rng_(envs::derive_seed(options_.seed, kExploreStream)),
+      explore_rng_(envs::derive_seed(options_.seed, seed_streams::kBcoExplore)),
       inverse_loss_(kNan),
       policy_loss_(kNan),
       inverse_accuracy_(kNan),
@@ -76,13 +74,13 @@ BcoMethod::BcoMethod(BcoOptions options, envs::EnvSpec spec, data::TransitionSpl
   ClassifierTrainerOptions t;
   t.batch_size = options_.batch_size;
   t.adam = options_.adam;
-  t.seed = envs::derive_seed(options_.seed, kInverseShuffleStream);
+  t.seed = envs::derive_seed(options_.seed, seed_streams::kBcoInverseShuffle);
   const auto inverse = inverse_.ptr();
   inverse_trainer_ = std::make_unique<ClassifierTrainer>(
       inverse_->parameters(),
       [inverse](const std::vector<torch::Tensor>& in) { return inverse->forward(in[0], in[1]); },
       t);
-  t.seed = envs::derive_seed(options_.seed, kPolicyShuffleStream);
+  t.seed = envs::derive_seed(options_.seed, seed_streams::kBcoPolicyShuffle);
   const auto policy = policy_.ptr();
   policy_trainer_ = std::make_unique<ClassifierTrainer>(
       policy_->parameters(),

@@ -15,14 +15,12 @@
 #include "ilpo/data/image_batch_stream.h"
 #include "ilpo/data/image_frames.h"
 #include "ilpo/methods/ilpo/latent_labeling.h"
+#include "ilpo/seed_streams.h"
 
 namespace ilpo::methods {
 namespace {
 
 constexpr size_t kLossWindow = 50;  // step2_loss is the mean of the last this many updates
-
-// Streams of envs::derive_seed(seed, stream) that ILPO draws from (the runner uses others).
-constexpr uint64_t kShuffleStream = 101, kExploreStream = 102, kReplayStream = 103;
 
 // Rows per forward pass of the offline diagnostics: image labelling encodes B x Z predicted
 // frames at once, so whole validation sets would not fit in memory.
@@ -59,7 +57,7 @@ IlpoMethod::IlpoMethod(IlpoOptions options, envs::EnvSpec spec,
       spec_(std::move(spec)),
       demos_(std::move(demonstrations)),
       device_(common::resolve_device(options_.device)),
-      explore_rng_(envs::derive_seed(options_.seed, kExploreStream)) {
+      explore_rng_(envs::derive_seed(options_.seed, seed_streams::kIlpoExplore)) {
   validate(options_);
   if (spec_.num_actions < 1) throw InputError("ilpo: " + spec_.name + " has no actions");
   images_ = spec_.observation_space.dtype == envs::ObsDtype::UInt8;
@@ -125,7 +123,7 @@ void IlpoMethod::train_offline() {
     s1.batch_size = options_.step1_batch_size;
     s1.adam = options_.step1_adam;
     s1.normalise = options_.normalise;
-    s1.seed = envs::derive_seed(options_.seed, kShuffleStream);
+    s1.seed = envs::derive_seed(options_.seed, seed_streams::kIlpoShuffle);
     Step1Trainer trainer(model_, s1);
     if (!stream_dir_.empty()) {
       data::ImageBatchStreamOptions so;
@@ -149,7 +147,7 @@ void IlpoMethod::train_offline() {
   RemapLearnerOptions s2;
   s2.batch_size = options_.step2_batch_size;
   s2.adam = options_.step2_adam;
-  s2.seed = envs::derive_seed(options_.seed, kReplayStream);
+  s2.seed = envs::derive_seed(options_.seed, seed_streams::kIlpoReplay);
   learner_ = std::make_unique<RemapLearner>(remap_, s2);
   trained_ = true;
   compute_offline_diagnostics();

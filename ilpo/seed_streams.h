@@ -1,0 +1,29 @@
+#pragma once
+// Every stream of envs::derive_seed(seed, stream) the project draws from, in one place so that
+// no two consumers of a run's seed share a stream by accident. The values are part of the
+// results: changing one changes every curve that depends on it.
+
+#include <cstdint>
+
+namespace ilpo::seed_streams {
+
+// The experiment runner.
+constexpr uint64_t kTrainEnv = 1;   // reset of the environment step 2 interacts with
+constexpr uint64_t kEvalEnvs = 2;   // the evaluation episodes
+constexpr uint64_t kReference = 3;  // the random and expert reference returns
+
+// ILPO. The step-1 ensemble (ilpo/ensemble) uses kIlpoShuffle too, so that seed k of an
+// ensemble sees exactly the minibatches of a single run with seed k.
+constexpr uint64_t kIlpoShuffle = 101;
+constexpr uint64_t kIlpoExplore = 102;
+constexpr uint64_t kIlpoReplay = 103;
+
+// Behavioral cloning.
+constexpr uint64_t kBcShuffle = 201;
+
+// BCO.
+constexpr uint64_t kBcoInverseShuffle = 301;
+constexpr uint64_t kBcoPolicyShuffle = 302;
+constexpr uint64_t kBcoExplore = 303;
+
+}  // namespace ilpo::seed_streams
