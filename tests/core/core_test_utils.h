@@ -1,18 +1,69 @@
 #pragma once
-// Demonstrations for the core tests, made here rather than read from a dataset so the tests
-// depend on nothing but envs/: CartPole-v1 under the scripted controller
-// a = 1 if 3*theta + theta_dot > 0, with a fraction of uniformly random actions.
+// What the core tests share: demonstrations made here rather than read from a dataset (so the
+// tests depend on nothing but envs/), a temporary directory, and small lookups.
+
+#include <unistd.h>
 
 #include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <torch/torch.h>
+#include <catch2/catch.hpp>
 
 #include "envs/random.h"
 #include "envs/registry.h"
 #include "ilpo/data/transitions.h"
+#include "ilpo/methods/method.h"
 
 namespace ilpo::test {
+
+/// A fresh directory under the system's temporary directory, removed with everything in it.
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "ilpo-core-test-XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed for " + pattern);
+    path_ = pattern;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  const std::filesystem::path& path() const { return path_; }
+  std::string operator/(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline envs::EnvSpec cartpole_spec() {
+  return envs::make_env("CartPole-v1")->spec();
+}
+
+/// The value of the metric called `name`; fails the test when there is none.
+inline double metric(const std::vector<methods::Metric>& metrics, const std::string& name) {
+  for (const auto& m : metrics)
+    if (m.name == name) return m.value;
+  FAIL("no metric " << name);
+  return 0.0;
+}
+
+inline int64_t parameter_count(torch::nn::Module& module) {
+  int64_t n = 0;
+  for (const auto& p : module.parameters()) n += p.numel();
+  return n;
+}
+
+/// CartPole-v1 under the scripted controller a = 1 if 3*theta + theta_dot > 0, with a fraction
+/// `noise` of uniformly random actions.
 
 inline data::Transitions cartpole_demos(int64_t transitions, double noise, uint64_t seed) {
   auto env = envs::make_env("CartPole-v1");

@@ -13,10 +13,6 @@ using namespace ilpo;
 
 namespace {
 
-envs::EnvSpec cartpole_spec() {
-  return envs::make_env("CartPole-v1")->spec();
-}
-
 // Clean expert demonstrations: the expert is a deterministic function of the state, so a good
 // clone agrees with it on held-out episodes almost everywhere.
 const data::TransitionSplit& clean_split() {
@@ -25,24 +21,11 @@ const data::TransitionSplit& clean_split() {
   return split;
 }
 
-methods::BcOptions quick_options() {
+methods::BcOptions quick_bc_options() {
   methods::BcOptions o;
   o.epochs = 3;
   o.seed = 5;
   return o;
-}
-
-double metric(const std::vector<methods::Metric>& m, const std::string& name) {
-  for (const auto& x : m)
-    if (x.name == name) return x.value;
-  FAIL("no metric " << name);
-  return 0.0;
-}
-
-int64_t parameter_count(torch::nn::Module& module) {
-  int64_t n = 0;
-  for (const auto& p : module.parameters()) n += p.numel();
-  return n;
 }
 
 }  // namespace
@@ -54,9 +37,9 @@ TEST_CASE("BC's policy is E_p -> lrelu -> FC|A| and bad options are refused", "[
   methods::BcPolicy policy(p);
   CHECK(policy->forward(torch::randn({7, 6})).sizes() == std::vector<int64_t>{7, 3});
   // E_p: 6 -> 128 -> 256; head: 256 -> 3 (the standardiser holds buffers, not parameters).
-  CHECK(parameter_count(*policy) == (6 * 128 + 128) + (128 * 256 + 256) + (256 * 3 + 3));
+  CHECK(test::parameter_count(*policy) == (6 * 128 + 128) + (128 * 256 + 256) + (256 * 3 + 3));
 
-  const auto spec = cartpole_spec();
+  const auto spec = test::cartpole_spec();
   auto with = [](auto change) {
     methods::BcOptions o;
     change(o);
@@ -74,17 +57,17 @@ TEST_CASE("BC's policy is E_p -> lrelu -> FC|A| and bad options are refused", "[
 }
 
 TEST_CASE("BC learns CartPole's demonstrated actions, measured on held-out episodes", "[bc]") {
-  methods::BcOptions o = quick_options();
+  methods::BcOptions o = quick_bc_options();
   o.epochs = 8;
-  methods::BcMethod bc(o, cartpole_spec(), clean_split());
+  methods::BcMethod bc(o, test::cartpole_spec(), clean_split());
   CHECK_FALSE(bc.learns_online());
   bc.train_offline();
   const auto m = bc.metrics();
-  CHECK(metric(m, "bc_epochs") == 8);
+  CHECK(test::metric(m, "bc_epochs") == 8);
   REQUIRE(bc.epoch_losses().size() == 8);
   CHECK(bc.epoch_losses().back() < bc.epoch_losses().front());
-  CHECK(metric(m, "bc_train_accuracy") > 0.85);
-  CHECK(metric(m, "bc_val_accuracy") > 0.85);  // chance is about 0.5
+  CHECK(test::metric(m, "bc_train_accuracy") > 0.85);
+  CHECK(test::metric(m, "bc_val_accuracy") > 0.85);  // chance is about 0.5
   CHECK_THROWS_AS(bc.train_offline(), std::logic_error);
 
   // act_greedy over a batch is the same policy as one observation at a time.
@@ -104,10 +87,10 @@ TEST_CASE("BC learns CartPole's demonstrated actions, measured on held-out episo
 
 TEST_CASE("BC repeats exactly for a seed, differs across seeds, and saves bc.pt", "[bc]") {
   auto train = [](uint64_t seed) {
-    methods::BcOptions o = quick_options();
+    methods::BcOptions o = quick_bc_options();
     o.epochs = 1;
     o.seed = seed;
-    auto bc = std::make_unique<methods::BcMethod>(o, cartpole_spec(), clean_split());
+    auto bc = std::make_unique<methods::BcMethod>(o, test::cartpole_spec(), clean_split());
     bc->train_offline();
     return bc;
   };
@@ -121,7 +104,7 @@ TEST_CASE("BC repeats exactly for a seed, differs across seeds, and saves bc.pt"
   const auto dir =
       std::filesystem::temp_directory_path() / ("ilpo_bc_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  methods::BcMethod untrained(quick_options(), cartpole_spec(), clean_split());
+  methods::BcMethod untrained(quick_bc_options(), test::cartpole_spec(), clean_split());
   untrained.save_checkpoint(dir.string());
   CHECK_FALSE(std::filesystem::exists(dir / methods::BcMethod::kCheckpointFile));
   a->save_checkpoint(dir.string());

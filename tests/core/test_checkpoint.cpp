@@ -5,29 +5,13 @@
 #include <torch/torch.h>
 #include <catch2/catch.hpp>
 
+#include "core_test_utils.h"
 #include "envs/input_error.h"
 #include "ilpo/checkpoint/ilpo_checkpoint.h"
 
 using namespace ilpo;
 
 namespace {
-
-struct TempDir {
-  std::filesystem::path path;
-  TempDir() {
-    path = std::filesystem::temp_directory_path() /
-           ("ilpo_ckpt_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter()++));
-    std::filesystem::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path, ec);
-  }
-  static int& counter() {
-    static int c = 0;
-    return c;
-  }
-};
 
 nets::LatentModel trained_looking_model() {
   torch::manual_seed(3);
@@ -43,7 +27,7 @@ nets::LatentModel trained_looking_model() {
 }  // namespace
 
 TEST_CASE("a step-1 checkpoint restores identical outputs and its summary", "[ilpo][checkpoint]") {
-  TempDir dir;
+  test::TempDir dir;
   nets::LatentModel model = trained_looking_model();
   methods::Step1Summary summary;
   summary.epochs = 7;
@@ -54,10 +38,10 @@ TEST_CASE("a step-1 checkpoint restores identical outputs and its summary", "[il
   summary.seed = 0xfedcba9876543210ULL;  // above INT64_MAX: stored as its bit pattern
   summary.l_min = 0.25;
   summary.l_exp = 0.5;
-  const std::string path = (dir.path / "sub" / "step1.pt").string();
+  const std::string path = (dir.path() / "sub" / "step1.pt").string();
   checkpoint::save_step1(path, model, summary);
   CHECK(std::filesystem::is_regular_file(path));
-  for (const auto& entry : std::filesystem::directory_iterator(dir.path / "sub"))
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path() / "sub"))
     CHECK(entry.path().filename() == "step1.pt");  // no temporary left behind
 
   checkpoint::Step1Checkpoint loaded = checkpoint::load_step1(path);
@@ -83,14 +67,14 @@ TEST_CASE("a step-1 checkpoint restores identical outputs and its summary", "[il
 }
 
 TEST_CASE("a step-2 checkpoint restores both networks", "[ilpo][checkpoint]") {
-  TempDir dir;
+  test::TempDir dir;
   nets::LatentModel model = trained_looking_model();
   nets::ActionRemapOptions ro;
   ro.observation_shape = {4};
   ro.latents = 3;
   ro.num_actions = 5;
   nets::ActionRemap remap(ro);
-  const std::string path = (dir.path / "step2.pt").string();
+  const std::string path = (dir.path() / "step2.pt").string();
   checkpoint::save_step2(path, model, methods::Step1Summary{}, remap, 42);
   checkpoint::Step2Checkpoint loaded = checkpoint::load_step2(path);
   CHECK(loaded.remap_updates == 42);
@@ -105,14 +89,14 @@ TEST_CASE("a step-2 checkpoint restores both networks", "[ilpo][checkpoint]") {
 }
 
 TEST_CASE("bad checkpoint files are rejected with the path in the message", "[ilpo][checkpoint]") {
-  TempDir dir;
-  const std::string missing = (dir.path / "nope.pt").string();
+  test::TempDir dir;
+  const std::string missing = (dir.path() / "nope.pt").string();
   CHECK_THROWS_WITH(checkpoint::load_step1(missing), Catch::Contains("nope.pt"));
-  const std::string junk = (dir.path / "junk.pt").string();
+  const std::string junk = (dir.path() / "junk.pt").string();
   std::ofstream(junk) << "not a checkpoint";
   CHECK_THROWS_AS(checkpoint::load_step1(junk), InputError);
   // A truncated file.
-  const std::string good = (dir.path / "good.pt").string();
+  const std::string good = (dir.path() / "good.pt").string();
   checkpoint::save_step1(good, trained_looking_model(), methods::Step1Summary{});
   const auto size = std::filesystem::file_size(good);
   std::filesystem::resize_file(good, size / 2);

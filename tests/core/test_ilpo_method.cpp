@@ -14,28 +14,17 @@ using namespace ilpo;
 
 namespace {
 
-envs::EnvSpec cartpole_spec() {
-  return envs::make_env("CartPole-v1")->spec();
-}
-
-data::TransitionSplit small_split() {
+data::TransitionSplit ilpo_split() {
   static const data::TransitionSplit split{test::cartpole_demos(640, 0.25, 1),
                                            test::cartpole_demos(200, 0.25, 2)};
   return split;
 }
 
-methods::IlpoOptions quick_options() {
+methods::IlpoOptions quick_ilpo_options() {
   methods::IlpoOptions o;
   o.step1_epochs = 1;
   o.seed = 3;
   return o;
-}
-
-double metric(const std::vector<methods::Metric>& m, const std::string& name) {
-  for (const auto& x : m)
-    if (x.name == name) return x.value;
-  FAIL("no metric " << name);
-  return 0.0;
 }
 
 }  // namespace
@@ -46,7 +35,7 @@ TEST_CASE("IlpoMethod rejects bad options and unreadable observation spaces", "[
     change(o);
     return o;
   };
-  const auto spec = cartpole_spec();
+  const auto spec = test::cartpole_spec();
   CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.epsilon = 1.5; }), spec, {}),
                   InputError);
   CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.threads = 0; }), spec, {}), InputError);
@@ -76,10 +65,10 @@ TEST_CASE("IlpoMethod acts only after train_offline, and explores with probabili
           "[ilpo][method]") {
   auto env = envs::make_env("CartPole-v1");
   const envs::Observation obs = env->reset(0);
-  methods::IlpoOptions o = quick_options();
+  methods::IlpoOptions o = quick_ilpo_options();
   o.latent_actions = 3;  // |Z| need not equal |A|
   o.epsilon = 0.0;
-  methods::IlpoMethod greedy(o, env->spec(), small_split());
+  methods::IlpoMethod greedy(o, env->spec(), ilpo_split());
   CHECK(greedy.num_latents() == 3);
   CHECK_THROWS_AS(greedy.act_online(*env, obs), std::logic_error);
   greedy.train_offline();
@@ -99,24 +88,24 @@ TEST_CASE("IlpoMethod acts only after train_offline, and explores with probabili
   }
 
   o.epsilon = 1.0;
-  methods::IlpoMethod random(o, env->spec(), small_split());
+  methods::IlpoMethod random(o, env->spec(), ilpo_split());
   random.train_offline();
   int ones = 0;
   for (int t = 0; t < 400; ++t) ones += random.act_online(*env, obs);
   CHECK(ones > 150);
   CHECK(ones < 250);
-  CHECK(metric(random.metrics(), "step2_explore_fraction") == 1.0);
+  CHECK(test::metric(random.metrics(), "step2_explore_fraction") == 1.0);
 }
 
 TEST_CASE("IlpoMethod labels, stores and learns from online transitions", "[ilpo][method]") {
   auto env = envs::make_env("CartPole-v1");
-  methods::IlpoMethod m(quick_options(), env->spec(), small_split());
+  methods::IlpoMethod m(quick_ilpo_options(), env->spec(), ilpo_split());
   m.train_offline();
   const auto before = m.metrics();
-  CHECK(metric(before, "step1_epochs") == 1);
-  CHECK(metric(before, "step1_l_min") > 0.0);
-  CHECK(metric(before, "step2_buffer") == 0);
-  const double agreement = metric(before, "step1_val_label_agreement");
+  CHECK(test::metric(before, "step1_epochs") == 1);
+  CHECK(test::metric(before, "step1_l_min") > 0.0);
+  CHECK(test::metric(before, "step2_buffer") == 0);
+  const double agreement = test::metric(before, "step1_val_label_agreement");
   CHECK(agreement >= 0.5);  // best map of 2 latents to 2 actions is never below half
   CHECK(agreement <= 1.0);
 
@@ -129,27 +118,27 @@ TEST_CASE("IlpoMethod labels, stores and learns from online transitions", "[ilpo
     obs = (result.terminated || result.truncated) ? env->reset() : result.observation;
   }
   const auto after = m.metrics();
-  CHECK(metric(after, "step2_buffer") == 40);
-  CHECK(metric(after, "step2_updates") == 40 - 32 + 1);
-  CHECK(std::isfinite(metric(after, "step2_loss")));
-  CHECK(metric(after, "step2_remap_accuracy") >= 0.0);
+  CHECK(test::metric(after, "step2_buffer") == 40);
+  CHECK(test::metric(after, "step2_updates") == 40 - 32 + 1);
+  CHECK(std::isfinite(test::metric(after, "step2_loss")));
+  CHECK(test::metric(after, "step2_remap_accuracy") >= 0.0);
 }
 
 TEST_CASE("a saved step 1 is reused by another run and must fit its options",
           "[ilpo][method][checkpoint]") {
-  const auto spec = cartpole_spec();
+  const auto spec = test::cartpole_spec();
   const auto dir =
       std::filesystem::temp_directory_path() / ("ilpo_method_test_" + std::to_string(::getpid()));
   const std::string path = (dir / "step1.pt").string();
-  methods::IlpoOptions o = quick_options();
+  methods::IlpoOptions o = quick_ilpo_options();
   o.normalise = true;
-  methods::IlpoMethod first(o, spec, small_split());
+  methods::IlpoMethod first(o, spec, ilpo_split());
   first.train_offline();
   first.save_step1(path);
 
   o.step1_checkpoint = path;
   o.seed = 99;  // a different step-2 seed reuses the same step 1
-  methods::IlpoMethod second(o, spec, small_split());
+  methods::IlpoMethod second(o, spec, ilpo_split());
   second.train_offline();
   CHECK(second.step1_history().empty());  // loaded, not trained
   CHECK(second.step1_summary().epochs == 1);
@@ -166,11 +155,11 @@ TEST_CASE("a saved step 1 is reused by another run and must fit its options",
 
   methods::IlpoOptions wrong_z = o;
   wrong_z.latent_actions = 3;
-  methods::IlpoMethod bad_z(wrong_z, spec, small_split());
+  methods::IlpoMethod bad_z(wrong_z, spec, ilpo_split());
   CHECK_THROWS_AS(bad_z.train_offline(), InputError);
   methods::IlpoOptions wrong_norm = o;
   wrong_norm.normalise = false;
-  methods::IlpoMethod bad_norm(wrong_norm, spec, small_split());
+  methods::IlpoMethod bad_norm(wrong_norm, spec, ilpo_split());
   CHECK_THROWS_AS(bad_norm.train_offline(), InputError);
   std::error_code ec;
   std::filesystem::remove_all(dir, ec);

@@ -7,6 +7,7 @@
 #include <torch/torch.h>
 #include <catch2/catch.hpp>
 
+#include "core_test_utils.h"
 #include "envs/registry.h"
 #include "ilpo/data/collect.h"
 #include "ilpo/data/demo_dataset.h"
@@ -20,27 +21,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "ilpo-image-test-XXXXXX").string();
-    if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string operator/(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  fs::path path_;
-};
-
 const envs::EnvParams kCoinRun64{{"resolution", "64"}, {"num_levels", "1"}};
 
 /// About `steps` planner transitions (30% random actions) on one easy 64 x 64 CoinRun level.
-std::string collect_coinrun(const TempDir& dir, int64_t steps, uint64_t seed) {
+std::string collect_coinrun(const test::TempDir& dir, int64_t steps, uint64_t seed) {
   data::CollectOptions o;
   o.steps = steps;
   o.noise = 0.3;
@@ -64,7 +48,7 @@ nets::LatentModelOptions coinrun_model(int64_t latents) {
 
 TEST_CASE("streamed step 1 on CoinRun frames learns: L_min falls below the mean-delta baseline",
           "[image][.slow]") {
-  TempDir dir;
+  test::TempDir dir;
   const std::string path = collect_coinrun(dir, 400, 3);
   const data::Transitions all = data::to_transitions(data::DemoDataset::load(path));
   const torch::Tensor deltas = all.next_states - all.states;
@@ -98,7 +82,7 @@ TEST_CASE("streamed step 1 on CoinRun frames learns: L_min falls below the mean-
 }
 
 TEST_CASE("ILPO with conv networks streams step 1 and acts on CoinRun pixels", "[image]") {
-  TempDir dir;
+  test::TempDir dir;
   const std::string path = collect_coinrun(dir, 120, 4);
   const data::DemoDataset dataset = data::DemoDataset::load(path);
   const data::TransitionSplit demos = data::split_by_episode(dataset, {0.0, 0});
