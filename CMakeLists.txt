@@ -13,6 +13,15 @@ option(ILPO_BUILD_TESTS "Build the Catch2 tests" ON)
 option(ILPO_WERROR "Treat warnings as errors" OFF)
 option(ILPO_SANITIZE "Build with ASan and UBSan" OFF)
 option(ILPO_ALLOW_REFERENCE_BLAS "Configure even when OpenBLAS is missing" OFF)
+option(ILPO_UNITY_BUILD "Compile sources in batches of 8 per translation unit" ON)
+
+# Each LibTorch translation unit spends most of its time on the same inline LibTorch code, so
+# compiling eight sources as one roughly halves a full build (the suite's build is most of CI's
+# time). The price: editing one file recompiles its batch. -DILPO_UNITY_BUILD=OFF for editing.
+if(ILPO_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Dependencies)
