@@ -18,6 +18,7 @@ namespace ilpo::sweep {
 
 namespace {
 
+/// The binary's path, for the children's argv[0] (what ps shows).
 std::string self_executable() {
   char buffer[4096];
   const ssize_t n = ::readlink("/proc/self/exe", buffer, sizeof buffer - 1);
@@ -73,7 +74,10 @@ pid_t start_child(const std::vector<std::string>& args, const std::string& log_p
     if (null_in >= 0) ::dup2(null_in, STDIN_FILENO);
     ::dup2(log, STDOUT_FILENO);
     ::dup2(log, STDERR_FILENO);
-    ::execve(exe.c_str(), argv.data(), envp.data());
+    // /proc/self/exe rather than its resolved path: the sweep's runs keep running the binary the
+    // sweep started with when it is rebuilt meanwhile (the old file is then "(deleted)", and
+    // only this link still reaches it), and a sweep never mixes two builds' results.
+    ::execve("/proc/self/exe", argv.data(), envp.data());
     static const char kMessage[] = "ilpo sweep: error: cannot execute the ilpo binary\n";
     [[maybe_unused]] const ssize_t ignored = ::write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
     ::_exit(127);
