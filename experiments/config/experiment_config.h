@@ -46,6 +46,7 @@ struct ExperimentConfig {
   ScheduleConfig schedule;
   methods::IlpoOptions ilpo;  ///< seed is filled per run
   bool share_step1 = false;
+  bool ensemble = true;     ///< ILPO step 1 of several seeds as one batched network
   methods::BcOptions bc;    ///< seed is filled per run
   methods::BcoOptions bco;  ///< seed is filled per run
 };

@@ -20,7 +20,8 @@ namespace ilpo::ensemble {
 std::vector<TrainedStep1> train_step1_ensemble(const methods::IlpoOptions& base,
                                                const std::vector<uint64_t>& seeds,
                                                const envs::EnvSpec& spec,
-                                               const data::TransitionSplit& demonstrations) {
+                                               const data::TransitionSplit& demonstrations,
+                                               const EnsembleEpochCallback& on_epoch) {
   methods::validate(base);
   if (seeds.empty()) throw InputError("ensemble: no seeds to train");
   if (std::set<uint64_t>(seeds.begin(), seeds.end()).size() != seeds.size())
@@ -59,7 +60,7 @@ std::vector<TrainedStep1> train_step1_ensemble(const methods::IlpoOptions& base,
   options.normalise = base.normalise;
   Step1EnsembleTrainer trainer(models, options, shuffle_seeds);
   const std::vector<methods::Step1Summary> summaries =
-      trainer.fit(demonstrations.train, demonstrations.validation);
+      trainer.fit(demonstrations.train, demonstrations.validation, on_epoch);
 
   std::vector<TrainedStep1> trained(seeds.size());
   for (size_t i = 0; i < seeds.size(); ++i) {

@@ -11,6 +11,7 @@
 
 #include "envs/env_spec.h"
 #include "ilpo/data/transitions.h"
+#include "ilpo/ensemble/step1_ensemble_trainer.h"
 #include "ilpo/methods/ilpo/ilpo_options.h"
 #include "ilpo/methods/ilpo/step1_summary.h"
 #include "ilpo/nets/latent_model.h"
@@ -32,11 +33,13 @@ struct TrainedStep1 {
 /// `base` (its seed is ignored). Sets LibTorch's thread count to base.threads and reseeds
 /// LibTorch's generator, as IlpoMethod's constructor does. Throws ilpo::InputError for bad
 /// options, an empty or repeated seed list, a conv network, a set step1_checkpoint (nothing to
-/// train), or an observation space the MLP cannot read.
+/// train), or an observation space the MLP cannot read. `on_epoch` is called after every
+/// epoch for every seed (copy k is seeds[k]); what it throws ends the training.
 std::vector<TrainedStep1> train_step1_ensemble(const methods::IlpoOptions& base,
                                                const std::vector<uint64_t>& seeds,
                                                const envs::EnvSpec& spec,
-                                               const data::TransitionSplit& demonstrations);
+                                               const data::TransitionSplit& demonstrations,
+                                               const EnsembleEpochCallback& on_epoch = {});
 
 /// Writes `trained` as `dir`/ilpo_step1.pt (IlpoMethod::kStep1CheckpointFile; `dir` must exist)
 /// and returns the path, ready for IlpoOptions::step1_checkpoint. Throws ilpo::InputError when the
