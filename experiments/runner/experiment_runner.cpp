@@ -6,6 +6,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include <spdlog/spdlog.h>
@@ -14,12 +15,12 @@
 #include "envs/random.h"
 #include "envs/registry.h"
 #include "experiments/runner/atomic_file.h"
-#include "experiments/runner/demo_cache.h"
 #include "experiments/runner/interrupt.h"
 #include "experiments/runner/method_factory.h"
 #include "experiments/runner/progress_line.h"
+#include "experiments/runner/run_demonstrations.h"
 #include "experiments/runner/run_record.h"
-#include "ilpo/data/demo_dataset.h"
+#include "experiments/runner/step1_ensemble_stage.h"
 #include "ilpo/eval/greedy_eval.h"
 #include "ilpo/methods/divergence.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
@@ -60,27 +61,6 @@ std::string read_text(const std::string& path) {
 double reference_return(methods::Method& method, const envs::VectorEnv::Factory& make,
                         uint64_t seed) {
   return eval::evaluate_greedy(method, make, {kReferenceEpisodes, seed, 1}).mean;
-}
-
-std::string shape_text(const std::vector<int64_t>& shape) {
-  std::string text = "[";
-  for (size_t i = 0; i < shape.size(); ++i) text += (i ? ", " : "") + std::to_string(shape[i]);
-  return text + "]";
-}
-
-/// A dataset recorded on the config's env by name but with other spaces (edited metadata, another
-/// version of the env) would reach the networks with rows of the wrong size.
-void require_same_spaces(const std::string& dataset_dir, const envs::EnvSpec& recorded,
-                         const envs::EnvSpec& env) {
-  const auto& a = recorded.observation_space;
-  const auto& b = env.observation_space;
-  if (a.shape != b.shape || a.dtype != b.dtype)
-    throw InputError(dataset_dir + ": dataset observations are " + envs::to_string(a.dtype) + " " +
-                     shape_text(a.shape) + ", " + env.name + " observes " +
-                     envs::to_string(b.dtype) + " " + shape_text(b.shape));
-  if (recorded.num_actions != env.num_actions)
-    throw InputError(dataset_dir + ": dataset has " + std::to_string(recorded.num_actions) +
-                     " actions, " + env.name + " has " + std::to_string(env.num_actions));
 }
 
 /// What a seed's run needs from the experiment around it.
@@ -258,22 +238,24 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
   double expert_return = std::numeric_limits<double>::quiet_NaN();
   bool expert_return_known = false;
   if (method_uses_demonstrations(config.method)) {
-    const std::string dataset_dir = resolve_demonstrations(config);
-    const data::DemoDataset dataset = data::DemoDataset::load(dataset_dir);
-    if (dataset.metadata().env_spec.name != spec.name)
-      throw InputError(dataset_dir + ": dataset was recorded on " +
-                       dataset.metadata().env_spec.name + ", the config's env is " + spec.name);
-    require_same_spaces(dataset_dir, dataset.metadata().env_spec, spec);
-    demos = data::split_by_episode(dataset, {config.demos.validation_fraction, config.demos.seed});
-    if (dataset.metadata().provenance.expert_clean_return) {
-      expert_return = *dataset.metadata().provenance.expert_clean_return;
+    RunDemonstrations loaded = load_run_demonstrations(config, spec);
+    demos = std::move(loaded.split);
+    if (loaded.expert_clean_return) {
+      expert_return = *loaded.expert_clean_return;
       expert_return_known = true;
     }
-    record.dataset_id = dataset.metadata().provenance.dataset_id;
-    record.dataset_path = dataset_dir;
-    record.dataset_checksum = dataset_checksum(dataset_dir);
-    spdlog::info("demonstrations {} ({}): {} train / {} validation transitions", dataset_dir,
-                 record.dataset_checksum, demos.train.size(), demos.validation.size());
+    record.dataset_id = loaded.dataset_id;
+    record.dataset_path = loaded.dataset_dir;
+    record.dataset_checksum = dataset_checksum(loaded.dataset_dir);
+    if (loaded.streamed)
+      spdlog::info(
+          "demonstrations {} ({}): training episodes streamed, {} validation transitions "
+          "in memory",
+          loaded.dataset_dir, record.dataset_checksum, demos.validation.size());
+    else
+      spdlog::info("demonstrations {} ({}): {} train / {} validation transitions",
+                   loaded.dataset_dir, record.dataset_checksum, demos.train.size(),
+                   demos.validation.size());
   }
   throw_if_interrupted();  // nothing written yet: nothing to record
 
@@ -300,7 +282,7 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
     }
   };
   ExperimentResult result;
-  uint64_t current_seed = 0;
+  std::string stage = "the reference returns";  // where a failure happened, for run.json
   try {
     methods::RandomMethod random(spec.num_actions, envs::derive_seed(0, kReference));
     result.random_return = reference_return(random, make, envs::derive_seed(0, kReference));
@@ -314,10 +296,27 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
     result.expert_return = expert_return;
     throw_if_interrupted();
 
+    // ILPO's step 1 of every seed still to train, at once; the seeds below then load it.
+    std::vector<uint64_t> have_step1 = resume.finished;
+    have_step1.insert(have_step1.end(), resume.trusted_step1.begin(), resume.trusted_step1.end());
+    const std::vector<uint64_t> ensemble_seeds = step1_ensemble_seeds(config, spec, have_step1);
+    std::map<uint64_t, std::string> ensemble_diverged;
+    if (!ensemble_seeds.empty()) {
+      stage = "the step-1 ensemble of " + std::to_string(ensemble_seeds.size()) + " seeds";
+      ensemble_diverged = train_step1_ensemble_stage(
+          config, spec, demos, ensemble_seeds,
+          [&](uint64_t seed) { return seed_dir(out_dir, seed); },
+          [&](uint64_t seed) {
+            resume.trusted_step1.push_back(seed);
+            record.step1_saved_seeds.push_back(seed);
+          });
+      write_file_atomically(record_path, to_json(record));
+    }
+
     const std::string curves_path = (fs::path(out_dir) / "curves.csv").string();
     const std::string summary_path = (fs::path(out_dir) / "summary.csv").string();
     for (const uint64_t seed : config.seeds) {
-      current_seed = seed;
+      stage = "seed " + std::to_string(seed);
       if (contains(resume.finished, seed)) {
         for (const auto& row : resume.rows)
           if (row.seed == seed) result.rows.push_back(row);
@@ -327,12 +326,15 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
         spdlog::info("seed {}: finished by an earlier run, rows kept", seed);
         continue;
       }
+      if (const auto it = ensemble_diverged.find(seed); it != ensemble_diverged.end())
+        throw methods::DivergenceError("step 1 (ensemble): " + it->second);
       SeedHooks hooks;
       if (config.method == "ilpo" && contains(resume.trusted_step1, seed)) {
         hooks.step1_checkpoint =
             (fs::path(seed_dir(out_dir, seed)) / methods::IlpoMethod::kStep1CheckpointFile)
                 .string();
-        spdlog::info("seed {}: resuming from the step 1 saved by an earlier run", seed);
+        if (!contains(ensemble_seeds, seed))
+          spdlog::info("seed {}: resuming from the step 1 saved by an earlier run", seed);
       }
       hooks.offline_saved = [&, seed] {
         if (fs::is_regular_file(fs::path(seed_dir(out_dir, seed)) /
@@ -356,15 +358,14 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
     write_file_atomically(curves_path, to_csv(result.rows));
     write_file_atomically(summary_path, to_csv(result.summaries));
   } catch (const Interrupted& e) {
-    finish_record("interrupted", std::string(e.what()) + " during seed " +
-                                     std::to_string(current_seed) +
+    finish_record("interrupted", std::string(e.what()) + " during " + stage +
                                      "; run the same command again to resume");
     throw;
   } catch (const methods::DivergenceError& e) {
-    finish_record("diverged", "seed " + std::to_string(current_seed) + ": " + e.what());
+    finish_record("diverged", stage + ": " + e.what());
     throw methods::DivergenceError(record.reason);  // the seed included
   } catch (const std::exception& e) {
-    finish_record("failed", "seed " + std::to_string(current_seed) + ": " + e.what());
+    finish_record("failed", stage + ": " + e.what());
     throw;
   }
   // Unlike the error paths above, a finished run whose record cannot be written is a failure.

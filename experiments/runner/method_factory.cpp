@@ -5,6 +5,7 @@
 #include "envs/input_error.h"
 #include "envs/random.h"
 #include "experiments/runner/demo_cache.h"
+#include "experiments/runner/run_demonstrations.h"
 #include "ilpo/data/episode_split.h"
 #include "ilpo/data/metadata_json.h"
 #include "ilpo/methods/bc/bc_method.h"
@@ -37,9 +38,9 @@ std::unique_ptr<methods::Method> make_method(const config::ExperimentConfig& con
       options.step1_checkpoint = first.string();
     }
     auto ilpo = std::make_unique<methods::IlpoMethod>(options, spec, demos);
-    if (spec.observation_space.dtype == envs::ObsDtype::UInt8) {
+    if (streams_step1(config, spec)) {
       // Images: step 1 streams its minibatches from the dataset file (bounded memory), from the
-      // same training episodes as the in-memory split.
+      // training episodes of the same split as the validation sample (run_demonstrations.h).
       const std::string dir = resolve_demonstrations(config);
       const data::DatasetMetadata meta = data::read_metadata_file(dir + "/data/metadata.json");
       const data::SplitOptions split{config.demos.validation_fraction, config.demos.seed};

@@ -1,0 +1,84 @@
+#include "experiments/runner/run_demonstrations.h"
+
+#include <algorithm>
+
+#include "envs/input_error.h"
+#include "experiments/runner/demo_cache.h"
+#include "ilpo/data/demo_dataset.h"
+#include "ilpo/data/episode_split.h"
+#include "ilpo/data/image_batch_stream.h"
+#include "ilpo/data/image_subset.h"
+#include "ilpo/data/metadata_json.h"
+
+namespace ilpo::runner {
+namespace {
+
+std::string shape_text(const std::vector<int64_t>& shape) {
+  std::string text = "[";
+  for (size_t i = 0; i < shape.size(); ++i) text += (i ? ", " : "") + std::to_string(shape[i]);
+  return text + "]";
+}
+
+/// A dataset recorded on the config's env by name but with other spaces (edited metadata, another
+/// version of the env) would reach the networks with rows of the wrong size.
+void require_same_env(const std::string& dataset_dir, const envs::EnvSpec& recorded,
+                      const envs::EnvSpec& env) {
+  if (recorded.name != env.name)
+    throw InputError(dataset_dir + ": dataset was recorded on " + recorded.name +
+                     ", the config's env is " + env.name);
+  const auto& a = recorded.observation_space;
+  const auto& b = env.observation_space;
+  if (a.shape != b.shape || a.dtype != b.dtype)
+    throw InputError(dataset_dir + ": dataset observations are " + envs::to_string(a.dtype) + " " +
+                     shape_text(a.shape) + ", " + env.name + " observes " +
+                     envs::to_string(b.dtype) + " " + shape_text(b.shape));
+  if (recorded.num_actions != env.num_actions)
+    throw InputError(dataset_dir + ": dataset has " + std::to_string(recorded.num_actions) +
+                     " actions, " + env.name + " has " + std::to_string(env.num_actions));
+}
+
+}  // namespace
+
+bool streams_step1(const config::ExperimentConfig& config, const envs::EnvSpec& spec) {
+  return config.method == "ilpo" && spec.observation_space.dtype == envs::ObsDtype::UInt8;
+}
+
+RunDemonstrations load_run_demonstrations(const config::ExperimentConfig& config,
+                                          const envs::EnvSpec& spec) {
+  RunDemonstrations demos;
+  demos.dataset_dir = resolve_demonstrations(config);
+  const data::SplitOptions split{config.demos.validation_fraction, config.demos.seed};
+  data::DatasetMetadata metadata;
+  if (streams_step1(config, spec)) {
+    metadata = data::read_metadata_file(demos.dataset_dir + "/data/metadata.json");
+    require_same_env(demos.dataset_dir, metadata.env_spec, spec);
+    const data::EpisodeSplit episodes = data::split_episode_indices(metadata.total_episodes, split);
+    {
+      // Reads the training episodes' lengths and actions (no frames): a missing or damaged
+      // episode is found now rather than after step 1 has started writing results.
+      data::ImageBatchStreamOptions check;
+      check.dataset_dir = demos.dataset_dir;
+      check.episodes = episodes.train;
+      check.epochs = 0;
+      data::ImageBatchStream stream(check);
+    }
+    const auto& s = spec.observation_space.shape;
+    const int64_t pair_bytes =
+        2 * s.at(0) * s.at(1) * s.at(2) * static_cast<int64_t>(sizeof(float));
+    const int64_t rows = std::max<int64_t>(1, kStreamedValidationBytes / pair_bytes);
+    if (!episodes.validation.empty())
+      demos.split.validation = data::load_image_transitions(demos.dataset_dir, episodes.validation,
+                                                            rows, config.demos.seed);
+    demos.streamed = true;
+  } else {
+    const data::DemoDataset dataset = data::DemoDataset::load(demos.dataset_dir);
+    metadata = dataset.metadata();
+    require_same_env(demos.dataset_dir, metadata.env_spec, spec);
+    demos.split = data::split_by_episode(dataset, split);
+  }
+  demos.dataset_id = metadata.provenance.dataset_id;
+  demos.expert_clean_return = metadata.provenance.expert_clean_return;
+  return demos;
+}
+
+}  // namespace ilpo::runner

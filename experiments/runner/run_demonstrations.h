@@ -1,0 +1,39 @@
+#pragma once
+/// The demonstrations a run's method learns from, found (or generated) and checked before the
+/// run writes anything, so that a bad dataset leaves no results behind.
+
+#include <optional>
+#include <string>
+
+#include "envs/env_spec.h"
+#include "experiments/config/experiment_config.h"
+#include "ilpo/data/transitions.h"
+
+namespace ilpo::runner {
+
+struct RunDemonstrations {
+  std::string dataset_dir;
+  std::string dataset_id;
+  /// In memory. When `streamed`, `split.train` is empty: ILPO's step 1 reads the training
+  /// episodes from the file in minibatches, and only a bounded sample of the validation
+  /// episodes is held here for the diagnostics.
+  data::TransitionSplit split;
+  bool streamed = false;
+  std::optional<double> expert_clean_return;
+};
+
+/// Frames of the validation sample of a streamed image dataset are held as floats; this bounds
+/// the sample (about 650 transitions at 64 x 64 x 3, 160 at 128 x 128 x 3).
+constexpr int64_t kStreamedValidationBytes = 64 << 20;
+
+/// Whether `config` streams step 1 from the dataset file rather than loading it: ILPO on image
+/// observations (BC and BCO train from memory).
+bool streams_step1(const config::ExperimentConfig& config, const envs::EnvSpec& spec);
+
+/// Resolves the config's dataset (generating it when needed), checks that it was recorded on
+/// `spec`'s environment with the same spaces, and loads it, or for a streamed run checks the
+/// training episodes and loads the validation sample. Throws ilpo::InputError naming the dataset.
+RunDemonstrations load_run_demonstrations(const config::ExperimentConfig& config,
+                                          const envs::EnvSpec& spec);
+
+}  // namespace ilpo::runner
