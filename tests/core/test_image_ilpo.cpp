@@ -9,10 +9,12 @@
 
 #include "core_test_utils.h"
 #include "envs/registry.h"
+#include "envs/vector_env.h"
 #include "ilpo/data/collect.h"
 #include "ilpo/data/demo_dataset.h"
 #include "ilpo/data/image_batch_stream.h"
 #include "ilpo/data/transitions.h"
+#include "ilpo/methods/ilpo/checkpoint_policy.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
 #include "ilpo/methods/ilpo/step1_trainer.h"
 
@@ -113,6 +115,22 @@ TEST_CASE("ILPO with conv networks streams step 1 and acts on CoinRun pixels", "
   }
   CHECK(ilpo.remap_learner()->size() == 6);
   CHECK(ilpo.remap_learner()->updates() >= 1);
+
+  // The saved policy acts on pixels as the method does (what `ilpo eval` plays).
+  ilpo.save_checkpoint(dir.path().string());
+  methods::CheckpointPolicy saved(dir / methods::IlpoMethod::kStep2CheckpointFile, env->spec());
+  envs::VectorEnv vec([] { return envs::make_env("CoinRun", kCoinRun64); },
+                      envs::VectorEnvOptions{3, 1});
+  vec.reset(21);
+  std::vector<int> from_method, from_checkpoint;
+  ilpo.act_greedy(vec, from_method);
+  saved.act_greedy(vec, from_checkpoint);
+  CHECK(from_checkpoint == from_method);
+  const int single = saved.act_online(*env, obs);
+  CHECK((single >= 0 && single < env->spec().num_actions));
+  CHECK_THROWS_AS(methods::CheckpointPolicy(dir / methods::IlpoMethod::kStep2CheckpointFile,
+                                            envs::make_env("CartPole-v1")->spec()),
+                  InputError);
 
   // Vector networks on images, and image networks on vectors, are refused.
   o.net_kind = nets::NetKind::Mlp;

@@ -8,9 +8,9 @@
 
 #include "envs/input_error.h"
 #include "ilpo/common/device.h"
+#include "ilpo/common/observation_tensor.h"
 #include "ilpo/common/seeding.h"
 #include "ilpo/methods/bc/module_checkpoint.h"
-#include "ilpo/methods/bc/observation_rows.h"
 #include "ilpo/seed_streams.h"
 
 namespace ilpo::methods {
@@ -100,7 +100,8 @@ int BcoMethod::act_online(const envs::Env&, const envs::Observation& observation
     return explore_rng_.uniform_int(spec_.num_actions);
   }
   return static_cast<int>(
-      greedy_actions(observation_rows(observation.values, 1, obs_shape_, device_)).item<int64_t>());
+      greedy_actions(common::observation_tensor(observation, 1, spec_.observation_space, device_))
+          .item<int64_t>());
 }
 
 void BcoMethod::observe_online(const OnlineTransition& t) {
@@ -150,8 +151,8 @@ void BcoMethod::run_iteration() {
 }
 
 void BcoMethod::act_greedy(envs::VectorEnv& envs, std::vector<int>& actions) {
-  const torch::Tensor a = greedy_actions(
-      observation_rows(envs.observations().values, envs.size(), obs_shape_, device_));
+  const torch::Tensor a = greedy_actions(common::observation_tensor(
+      envs.observations(), envs.size(), spec_.observation_space, device_));
   actions.resize(static_cast<size_t>(envs.size()));
   const int64_t* p = a.data_ptr<int64_t>();
   for (int i = 0; i < envs.size(); ++i) actions[static_cast<size_t>(i)] = static_cast<int>(p[i]);

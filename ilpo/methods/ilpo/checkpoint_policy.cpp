@@ -2,6 +2,7 @@
 
 #include "envs/input_error.h"
 #include "ilpo/common/device.h"
+#include "ilpo/common/observation_tensor.h"
 
 namespace ilpo::methods {
 
@@ -13,37 +14,37 @@ torch::Tensor greedy_ilpo_actions(nets::LatentModelImpl& model, nets::ActionRema
   return remap.forward(s, z).argmax(1).cpu();
 }
 
-CheckpointPolicy::CheckpointPolicy(const std::string& step2_path, envs::EnvSpec spec, const std::string& device)
+CheckpointPolicy::CheckpointPolicy(const std::string& step2_path, envs::EnvSpec spec,
+                                   const std::string& device)
     : spec_(std::move(spec)), device_(common::parse_device(device)) {
   checkpoint_ = checkpoint::load_step2(step2_path, device_);
-  if (spec_.observation_space.dtype != envs::ObsDtype::Float32)
-    throw InputError(step2_path + ": checkpoint policies act on vector observations only (for now)");
   torch::NoGradGuard no_grad;
-  const auto probe = torch::zeros({1, spec_.observation_space.size()}, torch::kFloat32).to(device_);
-  torch::Tensor actions;
+  // One blank observation through both networks: a checkpoint of another env's shape fails here.
+  std::vector<int64_t> probe_shape{1};
+  for (int64_t d : common::network_observation_shape(spec_.observation_space))
+    probe_shape.push_back(d);
+  const auto probe = torch::zeros(probe_shape, torch::kFloat32).to(device_);
+  torch::Tensor logits;
   try {
-    actions = greedy_ilpo_actions(*checkpoint_.model, *checkpoint_.remap, probe);
+    const torch::Tensor s = checkpoint_.model->to_model_states(probe);
+    logits = checkpoint_.remap->forward(s, checkpoint_.model->policy_logits(s).argmax(1));
   } catch (const std::exception&) {  // c10::Error and shape checks of the modules
     throw InputError(step2_path + ": checkpoint does not fit " + spec_.name + "'s observations");
   }
-  const auto logits = checkpoint_.remap->forward(checkpoint_.model->to_model_states(probe), actions.to(device_));
   if (logits.size(1) != spec_.num_actions)
-    throw InputError(step2_path + ": checkpoint has " + std::to_string(logits.size(1)) + " actions, " + spec_.name +
-                     " has " + std::to_string(spec_.num_actions));
+    throw InputError(step2_path + ": checkpoint has " + std::to_string(logits.size(1)) +
+                     " actions, " + spec_.name + " has " + std::to_string(spec_.num_actions));
 }
 
 int CheckpointPolicy::act_online(const envs::Env&, const envs::Observation& observation) {
-  const auto s = torch::from_blob(const_cast<float*>(observation.values.data()),
-                                  {1, static_cast<int64_t>(observation.values.size())}, torch::kFloat32)
-                     .to(device_);
-  return static_cast<int>(greedy_ilpo_actions(*checkpoint_.model, *checkpoint_.remap, s).item<int64_t>());
+  const auto s = common::observation_tensor(observation, 1, spec_.observation_space, device_);
+  return static_cast<int>(
+      greedy_ilpo_actions(*checkpoint_.model, *checkpoint_.remap, s).item<int64_t>());
 }
 
 void CheckpointPolicy::act_greedy(envs::VectorEnv& envs, std::vector<int>& actions) {
-  const auto& values = envs.observations().values;
-  const auto s = torch::from_blob(const_cast<float*>(values.data()), {envs.size(), spec_.observation_space.size()},
-                                  torch::kFloat32)
-                     .to(device_);
+  const auto s = common::observation_tensor(envs.observations(), envs.size(),
+                                            spec_.observation_space, device_);
   const torch::Tensor a = greedy_ilpo_actions(*checkpoint_.model, *checkpoint_.remap, s);
   actions.resize(static_cast<size_t>(envs.size()));
   const int64_t* p = a.data_ptr<int64_t>();

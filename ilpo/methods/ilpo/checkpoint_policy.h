@@ -18,7 +18,8 @@ torch::Tensor greedy_ilpo_actions(nets::LatentModelImpl& model, nets::ActionRema
 class CheckpointPolicy : public Method {
  public:
   /// Throws ilpo::InputError when the checkpoint cannot be read or does not fit `spec`.
-  CheckpointPolicy(const std::string& step2_path, envs::EnvSpec spec, const std::string& device = "cpu");
+  CheckpointPolicy(const std::string& step2_path, envs::EnvSpec spec,
+                   const std::string& device = "cpu");
   std::string name() const override { return "ilpo-checkpoint"; }
   bool learns_online() const override { return false; }
   int act_online(const envs::Env& env, const envs::Observation& observation) override;

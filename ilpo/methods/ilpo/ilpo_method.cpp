@@ -11,9 +11,9 @@
 
 #include "ilpo/checkpoint/ilpo_checkpoint.h"
 #include "ilpo/common/device.h"
+#include "ilpo/common/observation_tensor.h"
 #include "ilpo/common/seeding.h"
 #include "ilpo/data/image_batch_stream.h"
-#include "ilpo/data/image_frames.h"
 #include "ilpo/methods/ilpo/latent_labeling.h"
 #include "ilpo/seed_streams.h"
 
@@ -71,8 +71,7 @@ IlpoMethod::IlpoMethod(IlpoOptions options, envs::EnvSpec spec,
     throw InputError("ilpo: normalise is for vector observations (images are scaled to [0, 1])");
   options_.label_distance = resolve_label_distance(options_.label_distance, images_);
   latents_ = options_.latent_actions > 0 ? options_.latent_actions : spec_.num_actions;
-  obs_shape_ = spec_.observation_space.shape;
-  if (images_) obs_shape_ = {obs_shape_.at(2), obs_shape_.at(0), obs_shape_.at(1)};
+  obs_shape_ = common::network_observation_shape(spec_.observation_space);
   common::set_torch_threads(options_.threads);
   common::seed_torch(options_.seed);
 
@@ -184,20 +183,6 @@ void IlpoMethod::stream_step1_from(std::string dataset_dir, std::vector<int64_t>
   stream_episodes_ = std::move(train_episodes);
 }
 
-torch::Tensor IlpoMethod::observations_tensor(const envs::Observation& observation,
-                                              int64_t rows) const {
-  std::vector<int64_t> shape{rows};
-  shape.insert(shape.end(), obs_shape_.begin(), obs_shape_.end());
-  if (!images_)
-    return torch::from_blob(const_cast<float*>(observation.values.data()), shape, torch::kFloat32)
-        .to(device_);
-  const auto& hwc = spec_.observation_space.shape;
-  torch::Tensor chw = torch::empty(shape, torch::kFloat32);
-  data::hwc_to_chw_unit(observation.pixels.data(), rows, {hwc[0], hwc[1], hwc[2]},
-                        chw.data_ptr<float>());
-  return chw.to(device_);
-}
-
 torch::Tensor IlpoMethod::greedy_actions(const torch::Tensor& raw_states) {
   return greedy_ilpo_actions(*model_, *remap_, raw_states);
 }
@@ -209,13 +194,17 @@ int IlpoMethod::act_online(const envs::Env&, const envs::Observation& observatio
     ++explored_;
     return explore_rng_.uniform_int(spec_.num_actions);
   }
-  return static_cast<int>(greedy_actions(observations_tensor(observation, 1)).item<int64_t>());
+  return static_cast<int>(
+      greedy_actions(common::observation_tensor(observation, 1, spec_.observation_space, device_))
+          .item<int64_t>());
 }
 
 void IlpoMethod::observe_online(const OnlineTransition& t) {
   require_trained("observe_online");
-  const torch::Tensor s = observations_tensor(t.observation, 1);
-  const torch::Tensor s2 = observations_tensor(t.result.observation, 1);
+  const torch::Tensor s =
+      common::observation_tensor(t.observation, 1, spec_.observation_space, device_);
+  const torch::Tensor s2 =
+      common::observation_tensor(t.result.observation, 1, spec_.observation_space, device_);
   const int64_t z = closest_latents(*model_, s, s2, options_.label_distance).item<int64_t>();
   {
     torch::NoGradGuard no_grad;
@@ -229,7 +218,8 @@ void IlpoMethod::observe_online(const OnlineTransition& t) {
 
 void IlpoMethod::act_greedy(envs::VectorEnv& envs, std::vector<int>& actions) {
   require_trained("act_greedy");
-  const torch::Tensor a = greedy_actions(observations_tensor(envs.observations(), envs.size()));
+  const torch::Tensor a = greedy_actions(common::observation_tensor(
+      envs.observations(), envs.size(), spec_.observation_space, device_));
   actions.resize(static_cast<size_t>(envs.size()));
   const int64_t* p = a.data_ptr<int64_t>();
   for (int i = 0; i < envs.size(); ++i) actions[static_cast<size_t>(i)] = static_cast<int>(p[i]);

@@ -73,9 +73,6 @@ class IlpoMethod : public Method {
   const RemapLearner* remap_learner() const { return learner_.get(); }
 
  private:
-  /// `rows` observations (vectors, or HWC uint8 images decoded to CHW floats in [0, 1]) as the
-  /// networks' raw states on the model's device.
-  torch::Tensor observations_tensor(const envs::Observation& observation, int64_t rows) const;
   /// Greedy actions for raw observation rows (N x ...), as int64 on the CPU.
   torch::Tensor greedy_actions(const torch::Tensor& raw_states);
   void compute_offline_diagnostics();

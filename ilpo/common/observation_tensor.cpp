@@ -1,0 +1,37 @@
+#include "ilpo/common/observation_tensor.h"
+
+#include <stdexcept>
+
+#include "ilpo/data/image_frames.h"
+
+namespace ilpo::common {
+
+std::vector<int64_t> network_observation_shape(const envs::ObservationSpace& space) {
+  if (space.dtype == envs::ObsDtype::UInt8)
+    return {space.shape.at(2), space.shape.at(0), space.shape.at(1)};
+  return space.shape;
+}
+
+torch::Tensor observation_tensor(const envs::Observation& observations, int64_t rows,
+                                 const envs::ObservationSpace& space, const torch::Device& device) {
+  std::vector<int64_t> sizes{rows};
+  for (int64_t d : network_observation_shape(space)) sizes.push_back(d);
+  const auto expected = static_cast<size_t>(rows * space.size());
+  if (space.dtype == envs::ObsDtype::Float32) {
+    if (observations.values.size() != expected)
+      throw std::logic_error("observation_tensor: " + std::to_string(observations.values.size()) +
+                             " values for " + std::to_string(rows) + " observations");
+    return torch::from_blob(const_cast<float*>(observations.values.data()), sizes, torch::kFloat32)
+        .to(device, /*non_blocking=*/false, /*copy=*/true);
+  }
+  if (observations.pixels.size() != expected)
+    throw std::logic_error("observation_tensor: " + std::to_string(observations.pixels.size()) +
+                           " pixels for " + std::to_string(rows) + " observations");
+  torch::Tensor chw = torch::empty(sizes, torch::kFloat32);
+  const auto& hwc = space.shape;
+  data::hwc_to_chw_unit(observations.pixels.data(), rows, {hwc[0], hwc[1], hwc[2]},
+                        chw.data_ptr<float>());
+  return chw.to(device);
+}
+
+}  // namespace ilpo::common

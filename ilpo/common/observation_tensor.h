@@ -1,0 +1,24 @@
+#pragma once
+/// Observations as the networks read them, one conversion for every method and for checkpoint
+/// policies: vectors as N x D floats, images (stored H x W x C uint8) as N x C x H x W floats in
+/// [0, 1], the layout the conv networks and the datasets' image tensors use.
+
+#include <cstdint>
+#include <vector>
+
+#include <torch/torch.h>
+
+#include "envs/env.h"
+#include "envs/env_spec.h"
+
+namespace ilpo::common {
+
+/// The shape of one observation as the networks read it: {D}, or {C, H, W} for images.
+std::vector<int64_t> network_observation_shape(const envs::ObservationSpace& space);
+
+/// `observations` holds `rows` observations of `space` back to back (a VectorEnv's layout, or
+/// one env's observation with rows = 1). Copies into a new float tensor on `device`.
+torch::Tensor observation_tensor(const envs::Observation& observations, int64_t rows,
+                                 const envs::ObservationSpace& space, const torch::Device& device);
+
+}  // namespace ilpo::common
