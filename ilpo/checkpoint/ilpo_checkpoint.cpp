@@ -1,12 +1,11 @@
 #include "ilpo/checkpoint/ilpo_checkpoint.h"
 
-#include <unistd.h>
 #include <filesystem>
-#include <system_error>
 
 #include <torch/torch.h>
 
 #include "envs/input_error.h"
+#include "ilpo/checkpoint/archive_file.h"
 
 namespace ilpo::checkpoint {
 namespace {
@@ -137,25 +136,6 @@ methods::Step1Summary read_summary(Reader r) {
 
 // --- files
 
-void write_atomically(OutputArchive& archive, const std::string& path) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  std::error_code ec;
-  if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
-  const fs::path temp = target.string() + ".tmp-" + std::to_string(::getpid());
-  try {
-    archive.save_to(temp.string());
-  } catch (const c10::Error& e) {
-    fs::remove(temp, ec);
-    throw InputError(path + ": cannot write checkpoint: " + e.what_without_backtrace());
-  }
-  fs::rename(temp, target, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    throw InputError(path + ": cannot move checkpoint into place: " + ec.message());
-  }
-}
-
 InputArchive open(const std::string& path, const std::string& format) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such checkpoint file");
   InputArchive archive;
@@ -222,7 +202,7 @@ void save_step1(const std::string& path, const nets::LatentModel& model,
   root.write("format", std::string(kStep1Format));
   root.write("version", kVersion);
   write_step1_parts(root, model, summary);
-  write_atomically(root, path);
+  save_archive_atomically(root, path);
 }
 
 Step1Checkpoint load_step1(const std::string& path, const c10::Device& device) {
@@ -243,7 +223,7 @@ void save_step2(const std::string& path, const nets::LatentModel& model,
   remap->save(weights);
   root.write("action_remap", weights);
   root.write("remap_updates", remap_updates);
-  write_atomically(root, path);
+  save_archive_atomically(root, path);
 }
 
 Step2Checkpoint load_step2(const std::string& path, const c10::Device& device) {

@@ -1,0 +1,360 @@
+// `ilpo bench train`: the speed of learning itself (step-1 gradient steps, step-2 interactions,
+// evaluation, the multi-seed ensemble), each figure the median of several repetitions after a
+// warm-up, optionally written as JSON records.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <dlfcn.h>
+
+#include <torch/torch.h>
+#include <nlohmann/json.hpp>
+
+#include "envs/input_error.h"
+#include "envs/random.h"
+#include "envs/registry.h"
+#include "envs/vector_env.h"
+#include "experiments/cli/bench_subcommands.h"
+#include "experiments/runner/atomic_file.h"
+#include "ilpo/common/seeding.h"
+#include "ilpo/ensemble/ensemble_benchmark.h"
+#include "ilpo/eval/greedy_eval.h"
+#include "ilpo/methods/ilpo/ilpo_method.h"
+#include "ilpo/methods/ilpo/step1_trainer.h"
+#include "ilpo/nets/latent_model.h"
+
+namespace ilpo::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+bool wants(const std::string& group) const {
+  return std::find(only.begin(), only.end(), group) != only.end();
+}
+};
+
+/// One figure, as `--json` writes it.
+struct Record {
+  std::string name, env;
+  double value = 0.0;
+  std::string unit;
+  int threads = 1;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+/// Median over `reps` repetitions (after one warm-up) of the wall time of `calls` calls of `f`,
+/// in microseconds per call.
+double median_us_per_call(const std::function<void()>& f, int calls, int reps) {
+  std::vector<double> us;
+  for (int r = -1; r < reps; ++r) {
+    const auto start = Clock::now();
+    for (int i = 0; i < calls; ++i) f();
+    if (r >= 0)
+      us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count() / calls);
+  }
+  return median(us);
+}
+
+/// The shared library that provides sgemm_ (libtorch calls the BLAS through it).
+std::string blas_library() {
+  void* symbol = dlsym(RTLD_DEFAULT, "sgemm_");
+  Dl_info info{};
+  if (symbol && dladdr(symbol, &info) && info.dli_fname) return info.dli_fname;
+  return "unknown";
+}
+
+std::string env_or(const char* name, const char* fallback) {
+  const char* v = std::getenv(name);
+  return v ? v : fallback;
+}
+
+/// Single-precision GFLOP/s of an m x k by k x n product (median of reps).
+double sgemm_gflops(int64_t m, int64_t k, int64_t n, int reps) {
+  torch::NoGradGuard no_grad;
+  const torch::Tensor a = torch::randn({m, k}), b = torch::randn({k, n});
+  torch::Tensor c = torch::empty({m, n});
+  const double flops = 2.0 * static_cast<double>(m * k * n);
+  const int calls = std::max(1, static_cast<int>(2e9 / flops / 10));  // about 0.1 s per rep
+  const double us = median_us_per_call([&] { torch::mm_out(c, a, b); }, calls, reps);
+  return flops / us / 1e3;
+}
+
+/// Matrix-product FLOPs (2 per multiply-add) of one step-1 gradient step: forward and backward
+/// of E_p, G for all |Z| latents and π on a batch. Backward costs two products per layer (input
+/// gradient and weight gradient) except E_p's first layer, whose input needs no gradient.
+/// `split`: our generator (the decoder's first layer as a state block per row plus a latent block
+/// per latent); otherwise the paper's layout, where each of the B x Z rows multiplies the
+/// concatenation [E_p(s), latent] (ref_ilpo_step1.py). Elementwise work is not counted.
+double step1_flops(int64_t dims, int64_t latents, int64_t batch, bool split) {
+  const double e_hidden = 128, embedding = 256, latent_embedding = 256, d_hidden = 128;
+  const double b = static_cast<double>(batch), z = static_cast<double>(latents),
+               d = static_cast<double>(dims);
+  const auto fwd_bwd = [](double rows, double in, double out, bool input_grad) {
+    return (input_grad ? 6.0 : 4.0) * rows * in * out;
+  };
+  double f = fwd_bwd(b, d, e_hidden, false) + fwd_bwd(b, e_hidden, embedding, true) +
+             fwd_bwd(b, embedding, z, true) + fwd_bwd(z, z, latent_embedding, false) +
+             fwd_bwd(b * z, d_hidden, d, true);
+  if (split)
+    f += fwd_bwd(b, embedding, d_hidden, true) + fwd_bwd(z, latent_embedding, d_hidden, true);
+  else
+    f += fwd_bwd(b * z, embedding + latent_embedding, d_hidden, true);
+  return f;
+}
+
+nets::LatentModelOptions model_options(nets::NetKind kind, std::vector<int64_t> shape,
+                                       int64_t latents) {
+  nets::LatentModelOptions o;
+  o.kind = kind;
+  o.observation_shape = std::move(shape);
+  o.latents = latents;
+  return o;
+}
+
+/// Microseconds per Step1Trainer::step on random model-coordinate batches.
+double step1_step_us(const nets::LatentModelOptions& o, int64_t batch, int steps, int reps) {
+  torch::manual_seed(0);
+  methods::Step1Trainer trainer(nets::LatentModel(o), methods::Step1Options{});
+  std::vector<int64_t> shape{batch};
+  shape.insert(shape.end(), o.observation_shape.begin(), o.observation_shape.end());
+  std::vector<torch::Tensor> states, deltas;
+  for (int i = 0; i < 8; ++i) {
+    states.push_back(torch::randn(shape));
+    deltas.push_back(0.1 * torch::randn(shape));
+  }
+  size_t i = 0;
+  return median_us_per_call(
+      [&] {
+        trainer.step(states[i % 8], deltas[i % 8]);
+        ++i;
+      },
+      steps, reps);
+}
+
+/// Random-action transitions of `env_name`, as demonstrations for a method that only needs to
+/// exist (step 2 and evaluation figures do not depend on what step 1 learned).
+data::TransitionSplit random_demos(const std::string& env_name, int64_t rows) {
+  auto env = envs::make_env(env_name);
+  const int64_t dims = env->spec().observation_space.shape.at(0);
+  envs::Rng rng(7);
+  std::vector<float> s, s2;
+  envs::StepResult r;
+  env->reset(0, r.observation);
+  for (int64_t t = 0; t < rows; ++t) {
+    const std::vector<float> before = r.observation.values;
+    env->step(rng.uniform_int(env->spec().num_actions), r);
+    s.insert(s.end(), before.begin(), before.end());
+    s2.insert(s2.end(), r.observation.values.begin(), r.observation.values.end());
+    if (r.terminated || r.truncated) env->reset(std::nullopt, r.observation);
+  }
+  data::TransitionSplit split;
+  split.train.states = torch::from_blob(s.data(), {rows, dims}, torch::kFloat32).clone();
+  split.train.next_states = torch::from_blob(s2.data(), {rows, dims}, torch::kFloat32).clone();
+  return split;
+}
+
+struct OnlineFigures {
+  double interaction_us = 0.0;  ///< act_online + env step + observe_online (label + update)
+  double eval_episodes_per_s = 0.0;
+  double eval_steps_per_s = 0.0;
+  double eval_mean_length = 0.0;
+};
+
+OnlineFigures online_figures(const std::string& env_name, const TrainBenchOptions& o) {
+  methods::IlpoOptions options;
+  options.step1_epochs = 0;  // an untrained step 1 costs the same per interaction
+  options.threads = o.threads;
+  methods::IlpoMethod method(options, envs::make_env(env_name)->spec(),
+                             random_demos(env_name, 256));
+  method.train_offline();
+  auto env = envs::make_env(env_name);
+  envs::StepResult result;
+  envs::Observation observation = env->reset(0);
+  const auto interact = [&] {
+    const int action = method.act_online(*env, observation);
+    env->step(action, result);
+    method.observe_online({observation, action, result});
+    if (result.terminated || result.truncated)
+      env->reset(std::nullopt, observation);
+    else
+      observation = result.observation;
+  };
+  for (int i = 0; i < 64; ++i) interact();  // fill the replay buffer past one batch
+  OnlineFigures f;
+  f.interaction_us = median_us_per_call(interact, o.steps, o.reps);
+
+  const int episodes = 10;
+  std::vector<double> episode_rates, step_rates, lengths;
+  for (int r = -1; r < o.reps; ++r) {
+    const auto start = Clock::now();
+    const eval::GreedyEvalResult e =
+        eval::evaluate_greedy(method, [&] { return envs::make_env(env_name); },
+                              {episodes, static_cast<uint64_t>(1000 + r), 1});
+    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    if (r < 0) continue;
+    double steps = 0;
+    for (int len : e.lengths) steps += len;
+    episode_rates.push_back(episodes / seconds);
+    step_rates.push_back(steps / seconds);
+    lengths.push_back(steps / episodes);
+  }
+  f.eval_episodes_per_s = median(episode_rates);
+  f.eval_steps_per_s = median(step_rates);
+  f.eval_mean_length = median(lengths);
+  return f;
+}
+
+/// The conv variant's step-1 step for 3 x size x size images, batch 100, or nothing when the
+/// conv networks are not available (make_encoder throws InputError for them).
+std::optional<double> conv_step_us(int64_t size, int64_t latents, const TrainBenchOptions& o,
+                                   std::string& why_not) {
+  for (const auto& shape :
+       {std::vector<int64_t>{3, size, size}, std::vector<int64_t>{size, size, 3}}) {
+    try {
+      auto opts = model_options(nets::NetKind::Conv, shape, latents);
+      opts.latent_embedding = 120;    // the paper's image networks (as IlpoMethod builds them)
+      nets::LatentModel probe(opts);  // throws for unsupported kinds or shapes
+      return step1_step_us(opts, 100, std::max(3, o.steps / 30), o.reps);
+    } catch (const InputError& e) {
+      why_not = e.what();
+    }
+  }
+  return std::nullopt;
+}
+
+void write_records(const std::string& path, const std::vector<Record>& records) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& r : records)
+    list.push_back({{"name", r.name},
+                    {"env", r.env},
+                    {"value", r.value},
+                    {"unit", r.unit},
+                    {"threads", r.threads}});
+  runner::write_file_atomically(path, list.dump(2) + "\n");
+}
+
+}  // namespace
+
+void bench_train(const TrainBenchOptions& o) {
+  if (!o.json.empty()) {  // fail before minutes of measuring, not after
+    const auto dir = std::filesystem::absolute(o.json).parent_path();
+    if (!std::filesystem::is_directory(dir))
+      throw InputError("bench train --json " + o.json + ": directory " + dir.string() +
+                       " does not exist");
+  }
+  common::set_torch_threads(o.threads);
+  std::printf("threads: torch intra-op %d, OMP_NUM_THREADS=%s, OPENBLAS_NUM_THREADS=%s\n",
+              torch::get_num_threads(), env_or("OMP_NUM_THREADS", "(unset)").c_str(),
+              env_or("OPENBLAS_NUM_THREADS", "(unset)").c_str());
+  std::printf("blas: %s\n", blas_library().c_str());
+  std::printf("each figure: median of %d repetitions after one warm-up\n\n", o.reps);
+  std::vector<Record> records;
+  const auto add = [&](std::string name, std::string env, double value, std::string unit,
+                       int threads) {
+    records.push_back({std::move(name), std::move(env), value, std::move(unit), threads});
+  };
+
+  if (o.wants("step1")) {
+    const double peak = sgemm_gflops(1024, 1024, 1024, o.reps);
+    const double small = sgemm_gflops(32, 128, 256, o.reps);
+    std::printf("sgemm 1024x1024x1024: %.1f GFLOP/s; 32x128x256 (a step-1 layer): %.1f GFLOP/s\n",
+                peak, small);
+    add("sgemm_1024_gflops", "", peak, "GFLOP/s", o.threads);
+    add("sgemm_32x128x256_gflops", "", small, "GFLOP/s", o.threads);
+
+    std::printf("\n%-16s %5s %4s %12s %10s %14s %14s\n", "step 1 (mlp)", "dims", "|Z|", "us/step",
+                "MFLOP", "bound us", "paper-layout");
+    for (const std::string name : {"CartPole-v1", "Acrobot-v1", "MountainCar-v0"}) {
+      const envs::EnvSpec spec = envs::make_env(name)->spec();
+      const int64_t dims = spec.observation_space.shape.at(0), z = spec.num_actions, batch = 32;
+      const double us =
+          step1_step_us(model_options(nets::NetKind::Mlp, {dims}, z), batch, o.steps, o.reps);
+      const double ours = step1_flops(dims, z, batch, true),
+                   paper = step1_flops(dims, z, batch, false);
+      // The bound: the step's matrix products alone at the measured large-product peak.
+      std::printf("%-16s %5lld %4lld %12.1f %10.2f %14.1f %9.1f (%.1f MFLOP)\n", name.c_str(),
+                  static_cast<long long>(dims), static_cast<long long>(z), us, ours / 1e6,
+                  ours / (peak * 1e3), paper / (peak * 1e3), paper / 1e6);
+      add("step1_gradient_step", name, us, "us", o.threads);
+      add("step1_mflop", name, ours / 1e6, "MFLOP", o.threads);
+      add("step1_arithmetic_bound", name, ours / (peak * 1e3), "us", o.threads);
+      add("step1_mflop_paper_layout", name, paper / 1e6, "MFLOP", o.threads);
+      add("step1_arithmetic_bound_paper_layout", name, paper / (peak * 1e3), "us", o.threads);
+    }
+  }
+
+  if (o.wants("conv")) {
+    // |Z| = CoinRun's number of actions, as an ILPO run on it would use.
+    const int64_t coinrun_latents = envs::make_env("CoinRun")->spec().num_actions;
+    for (const int64_t size : {64, 128}) {
+      std::string why_not;
+      const std::string label = std::to_string(size) + "x" + std::to_string(size);
+      if (const auto us = conv_step_us(size, coinrun_latents, o, why_not)) {
+        std::printf("step 1 (conv)    %s batch 100: %.1f us/step\n", label.c_str(), *us);
+        add("step1_gradient_step_conv", label, *us, "us", o.threads);
+      } else {
+        std::printf("step 1 (conv)    %s: skipped (%s)\n", label.c_str(), why_not.c_str());
+      }
+    }
+  }
+
+  if (o.wants("online")) {
+    std::printf("\n%-16s %16s %14s %14s %12s %14s\n", "step 2 / eval", "us/interaction",
+                "eval ep/s", "eval steps/s", "ep length", "env steps/s");
+    for (const std::string name : {"CartPole-v1", "Acrobot-v1"}) {
+      const OnlineFigures f = online_figures(name, o);
+      std::vector<double> env_rates;
+      for (int r = 0; r < o.reps; ++r) env_rates.push_back(single_env_rate(name, 0.2));
+      const double env_rate = median(env_rates);
+      std::printf("%-16s %16.1f %14.1f %14.0f %12.1f %14.0f\n", name.c_str(), f.interaction_us,
+                  f.eval_episodes_per_s, f.eval_steps_per_s, f.eval_mean_length, env_rate);
+      add("step2_interaction", name, f.interaction_us, "us", o.threads);
+      add("eval_episodes_per_s", name, f.eval_episodes_per_s, "1/s", o.threads);
+      add("eval_steps_per_s", name, f.eval_steps_per_s, "1/s", o.threads);
+      add("env_steps_per_s", name, env_rate, "1/s", 1);
+    }
+    std::printf(
+        "(step 2: untrained step 1, epsilon 0.2, one update per interaction; evaluation: "
+        "10 greedy episodes batched through one VectorEnv)\n");
+  }
+
+  if (o.wants("ensemble") && o.ensemble > 0) {
+    ensemble::EnsembleBenchmarkOptions e;
+    e.copies = o.ensemble;
+    e.steps = std::max(10, o.steps / 2);
+    e.reps = o.reps;
+    const ensemble::EnsembleThroughput t = ensemble::measure_step1_ensemble_throughput(e);
+    common::set_torch_threads(o.threads);
+    std::printf(
+        "\nstep-1 ensemble, CartPole-v1 sizes, %d seeds, seed-steps/s (1 intra-op thread):\n"
+        "  ensemble %.0f | sequential %.0f (%.2fx) | two concurrent workers %.0f (%.2fx)"
+        " | 2x sequential %.0f (%.2fx)\n",
+        o.ensemble, t.ensemble, t.sequential, t.ensemble / t.sequential, t.two_workers,
+        t.ensemble / t.two_workers, 2 * t.sequential, t.ensemble / (2 * t.sequential));
+    const std::string k = std::to_string(o.ensemble);
+    add("ensemble" + k + "_step1_seed_steps_per_s", "CartPole-v1", t.ensemble, "1/s", 1);
+    add("sequential_step1_seed_steps_per_s", "CartPole-v1", t.sequential, "1/s", 1);
+    add("two_workers_step1_seed_steps_per_s", "CartPole-v1", t.two_workers, "1/s", 1);
+    add("ensemble" + k + "_speedup_vs_sequential", "CartPole-v1", t.ensemble / t.sequential, "x",
+        1);
+    add("ensemble" + k + "_speedup_vs_two_workers", "CartPole-v1", t.ensemble / t.two_workers, "x",
+        1);
+  }
+  if (!o.json.empty()) {
+    write_records(o.json, records);
+    std::printf("\nwrote %zu records to %s\n", records.size(), o.json.c_str());
+  }
+}
+
+}  // namespace ilpo::cli
