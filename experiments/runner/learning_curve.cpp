@@ -16,16 +16,6 @@ std::string number(double v) {
   std::snprintf(buffer, sizeof buffer, "%.10g", v);
   return buffer;
 }
-std::vector<std::string> split_fields(const std::string& line) {
-  std::vector<std::string> fields;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma == std::string::npos ? comma : comma - start));
-    if (comma == std::string::npos) return fields;
-    start = comma + 1;
-  }
-}
 
 std::vector<std::vector<std::string>> csv_lines(const std::string& text, const std::string& header,
                                                 size_t fixed_columns, size_t* columns) {
@@ -33,10 +23,10 @@ std::vector<std::vector<std::string>> csv_lines(const std::string& text, const s
   std::string line;
   if (!std::getline(in, line) || line.rfind(header, 0) != 0)
     throw std::runtime_error("line 1 is not the header \"" + header + "...\"");
-  *columns = split_fields(line).size();
+  *columns = split_csv_fields(line).size();
   std::vector<std::vector<std::string>> rows;
   for (int number = 2; std::getline(in, line); ++number) {
-    auto fields = split_fields(line);
+    auto fields = split_csv_fields(line);
     if (fields.size() != *columns || fields.size() < fixed_columns)
       throw std::runtime_error("line " + std::to_string(number) + " has " +
                                std::to_string(fields.size()) + " fields, expected " +
@@ -82,6 +72,17 @@ double score(double r, double expert, double random) {
 }
 }  // namespace
 
+std::vector<std::string> split_csv_fields(const std::string& line) {
+  std::vector<std::string> fields;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = line.find(',', start);
+    fields.push_back(line.substr(start, comma == std::string::npos ? comma : comma - start));
+    if (comma == std::string::npos) return fields;
+    start = comma + 1;
+  }
+}
+
 std::string to_csv(const std::vector<CurveRow>& rows) {
   std::vector<std::string> metric_names;
   for (const auto& row : rows)
@@ -112,7 +113,7 @@ std::vector<CurveRow> parse_curves_csv(const std::string& text) {
   std::istringstream header_in(text);
   std::string header;
   std::getline(header_in, header);
-  const auto names = split_fields(header);
+  const auto names = split_csv_fields(header);
   std::vector<CurveRow> rows;
   for (const auto& f : lines) {
     CurveRow row;

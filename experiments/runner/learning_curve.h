@@ -26,6 +26,10 @@ struct CurveRow {
 /// The whole CSV text for `rows` (header included).
 std::string to_csv(const std::vector<CurveRow>& rows);
 
+/// The fields of one line of the runner's CSV files. They hold plain numbers and names, never
+/// quoted, so a comma always separates fields ("a,,b" has an empty middle field).
+std::vector<std::string> split_csv_fields(const std::string& line);
+
 /// What one run reached, for the summary line and summary.csv.
 struct RunSummary {
   std::string env;

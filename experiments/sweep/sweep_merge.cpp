@@ -8,6 +8,7 @@
 
 #include "envs/input_error.h"
 #include "experiments/runner/atomic_file.h"
+#include "experiments/runner/learning_curve.h"
 #include "experiments/sweep/file_lock.h"
 #include "experiments/sweep/run_record.h"
 
@@ -16,15 +17,6 @@ namespace ilpo::sweep {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<std::string> split(const std::string& line) {
-  // The runner writes plain numbers and names: no field is ever quoted.
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
 
 /// A merged table: the columns after the sweep's own, and each row by column name.
 struct Table {
@@ -37,12 +29,12 @@ struct Table {
       throw InputError(csv.string() + ": missing, although the run's record says it finished");
     std::string line;
     if (!std::getline(in, line)) return;
-    const std::vector<std::string> header = split(line);
+    const std::vector<std::string> header = runner::split_csv_fields(line);
     for (const auto& name : header)
       if (std::find(columns.begin(), columns.end(), name) == columns.end()) columns.push_back(name);
     while (std::getline(in, line)) {
       if (line.empty()) continue;
-      const std::vector<std::string> fields = split(line);
+      const std::vector<std::string> fields = runner::split_csv_fields(line);
       std::map<std::string, std::string> row;
       for (size_t i = 0; i < header.size() && i < fields.size(); ++i) row[header[i]] = fields[i];
       rows.emplace_back(&run, std::move(row));
