@@ -20,10 +20,14 @@ struct TrainBenchOptions {
   int ensemble = 16;  ///< seeds of the ensemble figure; 0 skips it
   /// Which groups of figures: step1 (with the sgemm rates its bound uses), conv, online, ensemble.
   std::vector<std::string> only{"step1", "conv", "online", "ensemble"};
+  bool wants(const std::string& group) const {
+    return std::find(only.begin(), only.end(), group) != only.end();
+  }
+};
 
-  /// `ilpo bench train`: the speed of learning itself (step-1 gradient steps, step-2 interactions,
-  /// evaluation, the multi-seed ensemble), each figure the median of several repetitions after a
-  /// warm-up, optionally written as JSON records.
-  void bench_train(const TrainBenchOptions& options);
+/// `ilpo bench train`: the speed of learning itself (step-1 gradient steps, step-2 interactions,
+/// evaluation, the multi-seed ensemble), each figure the median of several repetitions after a
+/// warm-up, optionally written as JSON records.
+void bench_train(const TrainBenchOptions& options);
 
 }  // namespace ilpo::cli

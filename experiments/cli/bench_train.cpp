@@ -35,11 +35,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-bool wants(const std::string& group) const {
-  return std::find(only.begin(), only.end(), group) != only.end();
-}
-};
-
 /// One figure, as `--json` writes it.
 struct Record {
   std::string name, env;
