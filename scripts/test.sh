@@ -22,6 +22,13 @@ cmake -S . -B "$build_dir" "${cmake_args[@]}" >/dev/null
 cmake --build "$build_dir" -j "$(nproc)"
 
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1  # small networks: one thread per process is fastest
+if [ "$build_dir" = build-sanitize ]; then
+  # A damaged HDF5 file can make the library ask for terabytes; glibc's malloc returns NULL and
+  # HDF5 reports an error, which is what the tests check, so ASan must return NULL too.
+  export ASAN_OPTIONS=allocator_may_return_null=1
+  export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp
+  export UBSAN_OPTIONS=print_stacktrace=1
+fi
 ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)"
 if [ "$slow" = 1 ]; then
   for suite in "$build_dir"/tests/test_*; do
