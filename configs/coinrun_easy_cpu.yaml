@@ -22,6 +22,8 @@ ilpo:
   latent_actions: 5
   batch_size: 100
   epochs: 5
+bc:
+  normalize: false  # images are already scaled to [0, 1]
 bco:
   normalize: false
   inverse_updates: 200

@@ -19,6 +19,8 @@ ilpo:
   latent_actions: 5
   batch_size: 100
   epochs: 10
+bc:
+  normalize: false  # images are already scaled to [0, 1]
 bco:
   normalize: false
 sweep: {seeds: 5, grid: {method: [ilpo, bco]}}

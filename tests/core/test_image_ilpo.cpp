@@ -8,12 +8,15 @@
 #include <catch2/catch.hpp>
 
 #include "core_test_utils.h"
+#include "envs/input_error.h"
 #include "envs/registry.h"
 #include "envs/vector_env.h"
 #include "ilpo/data/collect.h"
 #include "ilpo/data/demo_dataset.h"
 #include "ilpo/data/image_batch_stream.h"
 #include "ilpo/data/transitions.h"
+#include "ilpo/methods/bc/bc_method.h"
+#include "ilpo/methods/bco/bco_method.h"
 #include "ilpo/methods/ilpo/checkpoint_policy.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
 #include "ilpo/methods/ilpo/step1_trainer.h"
@@ -63,7 +66,7 @@ TEST_CASE("streamed step 1 on CoinRun frames learns: L_min falls below the mean-
     nets::LatentModel model(coinrun_model(4));
     const double initial = methods::evaluate_l_min(*model, all.states, deltas, 64);
     methods::Step1Options o;
-    o.epochs = 6;
+    o.epochs = 30;  // ~370 steps: 6 epochs (75 steps) only reached the mean-delta baseline
     o.batch_size = 32;
     o.adam.lr = 1e-3;
     o.seed = seed;
@@ -137,4 +140,61 @@ TEST_CASE("ILPO with conv networks streams step 1 and acts on CoinRun pixels", "
   CHECK_THROWS_AS(methods::IlpoMethod(o, env->spec(), {}), InputError);
   o.net_kind = nets::NetKind::Conv;
   CHECK_THROWS_AS(methods::IlpoMethod(o, envs::make_env("CartPole-v1")->spec(), {}), InputError);
+}
+
+TEST_CASE("BC and BCO with conv networks learn from CoinRun pixels and act on them",
+          "[image][bc][bco]") {
+  test::TempDir dir;
+  const std::string path = collect_coinrun(dir, 120, 5);
+  const data::TransitionSplit demos =
+      data::split_by_episode(data::DemoDataset::load(path), {0.0, 0});
+  auto env = envs::make_env("CoinRun", kCoinRun64);
+  const envs::EnvSpec spec = env->spec();
+  envs::VectorEnv vec([] { return envs::make_env("CoinRun", kCoinRun64); },
+                      envs::VectorEnvOptions{3, 1});
+  auto greedy_in_range = [&](methods::Method& method) {
+    vec.reset(31);
+    std::vector<int> actions;
+    method.act_greedy(vec, actions);
+    REQUIRE(actions.size() == 3);
+    for (int a : actions) CHECK((a >= 0 && a < spec.num_actions));
+  };
+
+  methods::BcOptions bc_options;
+  bc_options.net_kind = nets::NetKind::Conv;
+  bc_options.normalise = false;
+  bc_options.epochs = 2;
+  bc_options.batch_size = 16;
+  methods::BcMethod bc(bc_options, spec, {demos.train, demos.train});
+  bc.train_offline();
+  REQUIRE(bc.epoch_losses().size() == 2);
+  CHECK(std::isfinite(bc.epoch_losses().back()));
+  greedy_in_range(bc);
+  bc_options.normalise = true;  // standardising pixels is refused, as for ILPO
+  CHECK_THROWS_AS(methods::BcMethod(bc_options, spec, {demos.train, demos.train}), InputError);
+
+  methods::BcoOptions bco_options;
+  bco_options.net_kind = nets::NetKind::Conv;
+  bco_options.normalise = false;
+  bco_options.pre_interactions = 8;
+  bco_options.steps_per_iteration = 4;
+  bco_options.inverse_updates = 3;
+  bco_options.policy_updates = 3;
+  bco_options.batch_size = 4;
+  methods::BcoMethod bco(bco_options, spec, demos);
+  bco.train_offline();
+  envs::Observation obs = env->reset(9);
+  envs::StepResult result;
+  for (int t = 0; t < 12; ++t) {
+    const int a = bco.act_online(*env, obs);
+    REQUIRE((a >= 0 && a < spec.num_actions));
+    env->step(a, result);
+    bco.observe_online({obs, a, result});
+    obs = result.terminated || result.truncated ? env->reset(10 + t) : result.observation;
+  }
+  // Phase 0 ends at 8 interactions, then one retraining every 4: iterations after 8 and 12.
+  CHECK(test::metric(bco.metrics(), "bco_interactions") == 12);
+  CHECK(test::metric(bco.metrics(), "bco_iterations") == 2);
+  CHECK(std::isfinite(test::metric(bco.metrics(), "bco_inverse_loss")));
+  greedy_in_range(bco);
 }

@@ -37,13 +37,15 @@ BcMethod::BcMethod(BcOptions options, envs::EnvSpec spec, data::TransitionSplit 
   if (options_.net_kind == nets::NetKind::Mlp &&
       spec_.observation_space.dtype != envs::ObsDtype::Float32)
     throw InputError("bc: " + spec_.name + " observes images; the mlp networks read vectors");
+  if (spec_.observation_space.dtype == envs::ObsDtype::UInt8 && options_.normalise)
+    throw InputError("bc: normalize is for vector observations (images are scaled to [0, 1])");
   if (!has_actions(demos_.train) || !has_actions(demos_.validation))
     throw InputError("bc: the demonstrations carry no actions, which behavioural cloning needs");
   common::set_torch_threads(options_.threads);
   common::seed_torch(options_.seed);
   BcPolicyOptions p;
   p.kind = options_.net_kind;
-  p.observation_shape = spec_.observation_space.shape;
+  p.observation_shape = common::network_observation_shape(spec_.observation_space);
   p.num_actions = spec_.num_actions;
   policy_ = BcPolicy(p);
   policy_->to(device_);

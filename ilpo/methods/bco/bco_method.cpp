@@ -30,7 +30,7 @@ BcoMethod::BcoMethod(BcoOptions options, envs::EnvSpec spec, data::TransitionSpl
     : options_(std::move(options)),
       spec_(std::move(spec)),
       device_(common::resolve_device(options_.device)),
-      obs_shape_(spec_.observation_space.shape),
+      obs_shape_(common::network_observation_shape(spec_.observation_space)),
       buffer_(obs_shape_),
       explore_rng_(envs::derive_seed(options_.seed, seed_streams::kBcoExplore)),
       inverse_loss_(kNan),
@@ -44,6 +44,8 @@ BcoMethod::BcoMethod(BcoOptions options, envs::EnvSpec spec, data::TransitionSpl
   if (options_.net_kind == nets::NetKind::Mlp &&
       spec_.observation_space.dtype != envs::ObsDtype::Float32)
     throw InputError("bco: " + spec_.name + " observes images; the mlp networks read vectors");
+  if (spec_.observation_space.dtype == envs::ObsDtype::UInt8 && options_.normalise)
+    throw InputError("bco: normalize is for vector observations (images are scaled to [0, 1])");
   if (demonstrations.train.size() == 0) throw InputError("bco: no training demonstrations");
   common::set_torch_threads(options_.threads);
   common::seed_torch(options_.seed);
@@ -105,7 +107,17 @@ int BcoMethod::act_online(const envs::Env&, const envs::Observation& observation
 }
 
 void BcoMethod::observe_online(const OnlineTransition& t) {
-  buffer_.add(t.observation.values, t.action, t.result.observation.values);
+  if (spec_.observation_space.dtype == envs::ObsDtype::Float32) {
+    buffer_.add(t.observation.values, t.action, t.result.observation.values);
+  } else {
+    // Images are kept as the networks read them (CHW floats), decoded once here.
+    const auto rows = [this](const envs::Observation& o) {
+      const torch::Tensor x =
+          common::observation_tensor(o, 1, spec_.observation_space, torch::kCPU);
+      return std::vector<float>(x.data_ptr<float>(), x.data_ptr<float>() + x.numel());
+    };
+    buffer_.add(rows(t.observation), t.action, rows(t.result.observation));
+  }
   const int64_t n = buffer_.size();
   if (n >= options_.pre_interactions &&
       (n - options_.pre_interactions) % options_.steps_per_iteration == 0)
