@@ -68,7 +68,8 @@ TEST_CASE("streamed step 1 on CoinRun frames learns: L_min falls below the mean-
     methods::Step1Options o;
     o.epochs = 30;  // ~370 steps: 6 epochs (75 steps) only reached the mean-delta baseline
     o.batch_size = 32;
-    o.adam.lr = 1e-3;
+    // The paper's optimiser (Step1Options' default, lr 2e-4): at lr 1e-3 seed 1's loss jumped
+    // from 148 to 2386 in epoch 12 and ended at the baseline.
     o.seed = seed;
     methods::Step1Trainer trainer(model, o);
     data::ImageBatchStreamOptions so;
