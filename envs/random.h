@@ -55,7 +55,8 @@ namespace ilpo::envs {
 /// Independent seed streams from one run seed (training env, evaluation envs, exploration...):
 /// a splitmix64 hash of (seed, stream), so streams never overlap by accident of arithmetic.
 inline uint64_t derive_seed(uint64_t seed, uint64_t stream) {
-  uint64_t z = seed * 0x9e3779b97f4a7c15ULL + stream * 0xd1b54a32d192ed03ULL + 0x632be59bd9b4e019ULL;
+  uint64_t z =
+      seed * 0x9e3779b97f4a7c15ULL + stream * 0xd1b54a32d192ed03ULL + 0x632be59bd9b4e019ULL;
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return (z ^ (z >> 31)) >> 1;  // keep it below 2^63 so it prints the same in every language

@@ -26,14 +26,16 @@ void run_eval(const EvalArgs& args) {
   namespace fs = std::filesystem;
   // A run's seed directory holds both checkpoints; accept it as well as the step-2 file.
   std::string path = args.checkpoint;
-  if (fs::is_directory(path)) path = (fs::path(path) / methods::IlpoMethod::kStep2CheckpointFile).string();
+  if (fs::is_directory(path))
+    path = (fs::path(path) / methods::IlpoMethod::kStep2CheckpointFile).string();
   if (!fs::is_regular_file(path)) throw InputError(path + ": no such checkpoint file");
   const envs::EnvParams params = envs::parse_env_params(args.env_params);
   const envs::VectorEnv::Factory make = [&] { return envs::make_env(args.env, params); };
   methods::CheckpointPolicy policy(path, make()->spec(), args.device);
   const auto result = eval::evaluate_greedy(policy, make, {args.episodes, args.seed, 1});
-  std::printf("%s on %s: return %.2f ± %.2f over %d episodes (seeds %llu..%llu)\n", path.c_str(), args.env.c_str(),
-              result.mean, result.std, result.episodes, static_cast<unsigned long long>(args.seed),
+  std::printf("%s on %s: return %.2f ± %.2f over %d episodes (seeds %llu..%llu)\n", path.c_str(),
+              args.env.c_str(), result.mean, result.std, result.episodes,
+              static_cast<unsigned long long>(args.seed),
               static_cast<unsigned long long>(args.seed + args.episodes - 1));
 }
 
@@ -41,11 +43,14 @@ void run_eval(const EvalArgs& args) {
 
 void add_eval_command(CLI::App& app) {
   auto args = std::make_shared<EvalArgs>();
-  auto* cmd = app.add_subcommand("eval", "greedy episodes of a saved ILPO policy (step-2 checkpoint)");
-  cmd->add_option("checkpoint", args->checkpoint, "ilpo_step2.pt, or a run's seed_S directory")->required();
+  auto* cmd =
+      app.add_subcommand("eval", "greedy episodes of a saved ILPO policy (step-2 checkpoint)");
+  cmd->add_option("checkpoint", args->checkpoint, "ilpo_step2.pt, or a run's seed_S directory")
+      ->required();
   cmd->add_option("--env", args->env, "environment name")->required();
   cmd->add_option("--env-param", args->env_params, "key=value,... environment parameters");
-  cmd->add_option("--episodes", args->episodes, "episodes, run as one batch")->check(CLI::PositiveNumber);
+  cmd->add_option("--episodes", args->episodes, "episodes, run as one batch")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", args->seed, "episode i is reset with seed + i");
   cmd->add_option("--device", args->device, "cpu or cuda");
   cmd->callback([args] { run_eval(*args); });
