@@ -14,6 +14,12 @@ int64_t ObservationSpace::size() const {
   return n;
 }
 
+std::string shape_text(const std::vector<int64_t>& shape) {
+  std::string text = "[";
+  for (size_t i = 0; i < shape.size(); ++i) text += (i ? ", " : "") + std::to_string(shape[i]);
+  return text + "]";
+}
+
 std::string describe(const EnvSpec& spec) {
   std::ostringstream out;
   out << spec.name << " obs " << to_string(spec.observation_space.dtype) << "[";

@@ -13,6 +13,8 @@ namespace ilpo::envs {
 enum class ObsDtype { Float32, UInt8 };
 
 const char* to_string(ObsDtype dtype);
+/// A shape for messages: "[64, 64, 3]".
+std::string shape_text(const std::vector<int64_t>& shape);
 
 struct ObservationSpace {
   ObsDtype dtype = ObsDtype::Float32;

@@ -72,7 +72,7 @@ struct SeedHooks {
 
 std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
                                    const envs::VectorEnv::Factory& make,
-                                   const data::TransitionSplit& demos, uint64_t seed,
+                                   const RunDemonstrations& demos, uint64_t seed,
                                    const std::string& out_dir, std::vector<CurveRow>& all_rows,
                                    const SeedHooks& hooks) {
   const auto start = Clock::now();
@@ -233,29 +233,28 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
   describe_build_and_host(record);
 
   // Load demonstrations before writing anything, so a bad dataset leaves no results behind.
-  data::TransitionSplit demos;
+  RunDemonstrations demos;
   // NaN until known: an env without an expert has no expert return to compare with.
   double expert_return = std::numeric_limits<double>::quiet_NaN();
   bool expert_return_known = false;
   if (method_uses_demonstrations(config.method)) {
-    RunDemonstrations loaded = load_run_demonstrations(config, spec);
-    demos = std::move(loaded.split);
-    if (loaded.expert_clean_return) {
-      expert_return = *loaded.expert_clean_return;
+    demos = load_run_demonstrations(config, spec);
+    if (demos.expert_clean_return) {
+      expert_return = *demos.expert_clean_return;
       expert_return_known = true;
     }
-    record.dataset_id = loaded.dataset_id;
-    record.dataset_path = loaded.dataset_dir;
-    record.dataset_checksum = dataset_checksum(loaded.dataset_dir);
-    if (loaded.streamed)
+    record.dataset_id = demos.dataset_id;
+    record.dataset_path = demos.dataset_dir;
+    record.dataset_checksum = dataset_checksum(demos.dataset_dir);
+    if (demos.streamed)
       spdlog::info(
           "demonstrations {} ({}): training episodes streamed, {} validation transitions "
           "in memory",
-          loaded.dataset_dir, record.dataset_checksum, demos.validation.size());
+          demos.dataset_dir, record.dataset_checksum, demos.split.validation.size());
     else
       spdlog::info("demonstrations {} ({}): {} train / {} validation transitions",
-                   loaded.dataset_dir, record.dataset_checksum, demos.train.size(),
-                   demos.validation.size());
+                   demos.dataset_dir, record.dataset_checksum, demos.split.train.size(),
+                   demos.split.validation.size());
   }
   throw_if_interrupted();  // nothing written yet: nothing to record
 
@@ -304,7 +303,7 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
     if (!ensemble_seeds.empty()) {
       stage = "the step-1 ensemble of " + std::to_string(ensemble_seeds.size()) + " seeds";
       ensemble_diverged = train_step1_ensemble_stage(
-          config, spec, demos, ensemble_seeds,
+          config, spec, demos.split, ensemble_seeds,
           [&](uint64_t seed) { return seed_dir(out_dir, seed); },
           [&](uint64_t seed) {
             resume.trusted_step1.push_back(seed);

@@ -4,10 +4,7 @@
 
 #include "envs/input_error.h"
 #include "envs/random.h"
-#include "experiments/runner/demo_cache.h"
 #include "experiments/runner/run_demonstrations.h"
-#include "ilpo/data/episode_split.h"
-#include "ilpo/data/metadata_json.h"
 #include "ilpo/methods/bc/bc_method.h"
 #include "ilpo/methods/bco/bco_method.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
@@ -21,7 +18,7 @@ bool method_uses_demonstrations(const std::string& method) {
 
 std::unique_ptr<methods::Method> make_method(const config::ExperimentConfig& config,
                                              const envs::EnvSpec& spec,
-                                             const data::TransitionSplit& demos, uint64_t seed,
+                                             const RunDemonstrations& demos, uint64_t seed,
                                              const std::string& run_dir) {
   if (config.method == "random")
     return std::make_unique<methods::RandomMethod>(spec.num_actions, seed);
@@ -37,26 +34,20 @@ std::unique_ptr<methods::Method> make_method(const config::ExperimentConfig& con
                          methods::IlpoMethod::kStep1CheckpointFile;
       options.step1_checkpoint = first.string();
     }
-    auto ilpo = std::make_unique<methods::IlpoMethod>(options, spec, demos);
-    if (streams_step1(config, spec)) {
-      // Images: step 1 streams its minibatches from the dataset file (bounded memory), from the
-      // training episodes of the same split as the validation sample (run_demonstrations.h).
-      const std::string dir = resolve_demonstrations(config);
-      const data::DatasetMetadata meta = data::read_metadata_file(dir + "/data/metadata.json");
-      const data::SplitOptions split{config.demos.validation_fraction, config.demos.seed};
-      ilpo->stream_step1_from(dir, data::split_episode_indices(meta.total_episodes, split).train);
-    }
+    auto ilpo = std::make_unique<methods::IlpoMethod>(options, spec, demos.split);
+    // Images: step 1 streams its minibatches from the dataset file (bounded memory).
+    if (demos.streamed) ilpo->stream_step1_from(demos.dataset_dir, demos.streamed_train_episodes);
     return ilpo;
   }
   if (config.method == "bc") {
     methods::BcOptions options = config.bc;
     options.seed = seed;
-    return std::make_unique<methods::BcMethod>(options, spec, demos);
+    return std::make_unique<methods::BcMethod>(options, spec, demos.split);
   }
   if (config.method == "bco") {
     methods::BcoOptions options = config.bco;
     options.seed = seed;
-    return std::make_unique<methods::BcoMethod>(options, spec, demos);
+    return std::make_unique<methods::BcoMethod>(options, spec, demos.split);
   }
   throw InputError("unknown method '" + config.method + "'");
 }

@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "experiments/config/experiment_config.h"
-#include "ilpo/data/transitions.h"
+#include "experiments/runner/run_demonstrations.h"
 #include "ilpo/methods/method.h"
 
 namespace ilpo::runner {
@@ -15,7 +15,7 @@ bool method_uses_demonstrations(const std::string& method);
 /// `demos` may be empty for methods that do not use demonstrations.
 std::unique_ptr<methods::Method> make_method(const config::ExperimentConfig& config,
                                              const envs::EnvSpec& spec,
-                                             const data::TransitionSplit& demos, uint64_t seed,
+                                             const RunDemonstrations& demos, uint64_t seed,
                                              const std::string& run_dir);
 
 }  // namespace ilpo::runner

@@ -13,12 +13,6 @@
 namespace ilpo::runner {
 namespace {
 
-std::string shape_text(const std::vector<int64_t>& shape) {
-  std::string text = "[";
-  for (size_t i = 0; i < shape.size(); ++i) text += (i ? ", " : "") + std::to_string(shape[i]);
-  return text + "]";
-}
-
 /// A dataset recorded on the config's env by name but with other spaces (edited metadata, another
 /// version of the env) would reach the networks with rows of the wrong size.
 void require_same_env(const std::string& dataset_dir, const envs::EnvSpec& recorded,
@@ -30,18 +24,19 @@ void require_same_env(const std::string& dataset_dir, const envs::EnvSpec& recor
   const auto& b = env.observation_space;
   if (a.shape != b.shape || a.dtype != b.dtype)
     throw InputError(dataset_dir + ": dataset observations are " + envs::to_string(a.dtype) + " " +
-                     shape_text(a.shape) + ", " + env.name + " observes " +
-                     envs::to_string(b.dtype) + " " + shape_text(b.shape));
+                     envs::shape_text(a.shape) + ", " + env.name + " observes " +
+                     envs::to_string(b.dtype) + " " + envs::shape_text(b.shape));
   if (recorded.num_actions != env.num_actions)
     throw InputError(dataset_dir + ": dataset has " + std::to_string(recorded.num_actions) +
                      " actions, " + env.name + " has " + std::to_string(env.num_actions));
 }
 
-}  // namespace
-
+/// ILPO on images streams step 1 from the file; BC and BCO train from memory.
 bool streams_step1(const config::ExperimentConfig& config, const envs::EnvSpec& spec) {
   return config.method == "ilpo" && spec.observation_space.dtype == envs::ObsDtype::UInt8;
 }
+
+}  // namespace
 
 RunDemonstrations load_run_demonstrations(const config::ExperimentConfig& config,
                                           const envs::EnvSpec& spec) {
@@ -70,6 +65,7 @@ RunDemonstrations load_run_demonstrations(const config::ExperimentConfig& config
       demos.split.validation = data::load_image_transitions(demos.dataset_dir, episodes.validation,
                                                             rows, config.demos.seed);
     demos.streamed = true;
+    demos.streamed_train_episodes = episodes.train;
   } else {
     const data::DemoDataset dataset = data::DemoDataset::load(demos.dataset_dir);
     metadata = dataset.metadata();

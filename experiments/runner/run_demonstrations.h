@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "envs/env_spec.h"
 #include "experiments/config/experiment_config.h"
@@ -19,6 +20,7 @@ struct RunDemonstrations {
   /// episodes is held here for the diagnostics.
   data::TransitionSplit split;
   bool streamed = false;
+  std::vector<int64_t> streamed_train_episodes;  ///< which episodes step 1 streams, when streamed
   std::optional<double> expert_clean_return;
 };
 
@@ -26,13 +28,10 @@ struct RunDemonstrations {
 /// the sample (about 650 transitions at 64 x 64 x 3, 160 at 128 x 128 x 3).
 constexpr int64_t kStreamedValidationBytes = 64 << 20;
 
-/// Whether `config` streams step 1 from the dataset file rather than loading it: ILPO on image
-/// observations (BC and BCO train from memory).
-bool streams_step1(const config::ExperimentConfig& config, const envs::EnvSpec& spec);
-
-/// Resolves the config's dataset (generating it when needed), checks that it was recorded on
-/// `spec`'s environment with the same spaces, and loads it, or for a streamed run checks the
-/// training episodes and loads the validation sample. Throws ilpo::InputError naming the dataset.
+/// Resolves the config's dataset (streamed for ILPO on images; BC and BCO train from memory)
+/// (generating it when needed), checks that it was recorded on `spec`'s environment with the same
+/// spaces, and loads it, or for a streamed run checks the training episodes and loads the
+/// validation sample. Throws ilpo::InputError naming the dataset.
 RunDemonstrations load_run_demonstrations(const config::ExperimentConfig& config,
                                           const envs::EnvSpec& spec);
 

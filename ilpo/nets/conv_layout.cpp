@@ -3,19 +3,10 @@
 #include <algorithm>
 #include <string>
 
+#include "envs/env_spec.h"
 #include "envs/input_error.h"
 
 namespace ilpo::nets {
-
-namespace {
-
-std::string shape_text(const std::vector<int64_t>& shape) {
-  std::string s = "{";
-  for (size_t i = 0; i < shape.size(); ++i) s += (i ? ", " : "") + std::to_string(shape[i]);
-  return s + "}";
-}
-
-}  // namespace
 
 std::vector<int64_t> default_conv_channels(int64_t height, int64_t width) {
   const int64_t side = std::min(height, width);
@@ -46,7 +37,7 @@ std::vector<int64_t> ConvLayout::decoder_channels() const {
 ConvLayout conv_layout(const std::vector<int64_t>& input_shape, std::vector<int64_t> channels,
                        const char* who) {
   if (input_shape.size() != 3 || input_shape[0] < 1)
-    throw InputError(std::string(who) + ": input shape " + shape_text(input_shape) +
+    throw InputError(std::string(who) + ": input shape " + envs::shape_text(input_shape) +
                      " is not an image {C, H, W}");
   if (channels.empty()) channels = default_conv_channels(input_shape[1], input_shape[2]);
   for (int64_t c : channels)
@@ -54,9 +45,9 @@ ConvLayout conv_layout(const std::vector<int64_t>& input_shape, std::vector<int6
   const int64_t scale = int64_t{1} << channels.size();
   if (input_shape[1] % scale != 0 || input_shape[2] % scale != 0 || input_shape[1] < scale ||
       input_shape[2] < scale)
-    throw InputError(std::string(who) + ": image " + shape_text(input_shape) + " cannot pass " +
-                     std::to_string(channels.size()) + " stride-2 levels (sides must divide by " +
-                     std::to_string(scale) + ")");
+    throw InputError(std::string(who) + ": image " + envs::shape_text(input_shape) +
+                     " cannot pass " + std::to_string(channels.size()) +
+                     " stride-2 levels (sides must divide by " + std::to_string(scale) + ")");
   ConvLayout layout;
   layout.input_shape = input_shape;
   layout.channels = channels;

@@ -5,33 +5,25 @@
 
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <sstream>
 
 #include "cli_support.h"
+#include "experiments/runner/learning_curve.h"
 
 namespace {
 
-/// curves.csv as one map per row, column name to text.
-std::vector<std::map<std::string, std::string>> read_curves(const std::string& path) {
+std::vector<ilpo::runner::CurveRow> read_curves(const std::string& path) {
   std::ifstream in(path);
-  auto split = [](const std::string& line) {
-    std::vector<std::string> cells;
-    std::stringstream s(line);
-    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
-    return cells;
-  };
-  std::string line;
-  std::getline(in, line);
-  const auto header = split(line);
-  std::vector<std::map<std::string, std::string>> rows;
-  while (std::getline(in, line)) {
-    const auto cells = split(line);
-    std::map<std::string, std::string> row;
-    for (size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
-    rows.push_back(row);
-  }
-  return rows;
+  std::stringstream text;
+  text << in.rdbuf();
+  return ilpo::runner::parse_curves_csv(text.str());
+}
+
+double metric(const ilpo::runner::CurveRow& row, const std::string& name) {
+  for (const auto& m : row.metrics)
+    if (m.name == name) return m.value;
+  FAIL("no column " << name);
+  return 0.0;
 }
 
 std::string small_ilpo_run(const TempDir& dir) {
@@ -64,14 +56,15 @@ TEST_CASE("a multi-seed ILPO run trains step 1 as one ensemble, close to seed by
   REQUIRE(x.size() == 9);  // 3 seeds x interactions {0, 50, 100}
   REQUIRE(y.size() == x.size());
   for (size_t i = 0; i < x.size(); ++i) {
-    for (const char* key : {"env", "method", "seed", "interactions", "step1_epochs"})
-      CHECK(x[i].at(key) == y[i].at(key));
+    CHECK(x[i].env == y[i].env);
+    CHECK(x[i].method == y[i].method);
+    CHECK(x[i].seed == y[i].seed);
+    CHECK(x[i].interactions == y[i].interactions);
+    CHECK(metric(x[i], "step1_epochs") == metric(y[i], "step1_epochs"));
     // Two epochs of a few hundred steps: the batched and the single products round differently,
     // and the training trajectories drift apart by far less than this.
-    for (const char* key : {"step1_l_min", "step1_l_exp"}) {
-      const double u = std::stod(x[i].at(key)), v = std::stod(y[i].at(key));
-      CHECK(u == Approx(v).epsilon(0.05));
-    }
+    for (const char* key : {"step1_l_min", "step1_l_exp"})
+      CHECK(metric(x[i], key) == Approx(metric(y[i], key)).epsilon(0.05));
   }
 }
 
