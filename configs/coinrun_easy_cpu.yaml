@@ -1,11 +1,11 @@
 # ILPO on CoinRun (easy level 0) sized for this project's 2-core CPU machine: 64 x 64 (procgen's
 # native size; the conv stack has one stride-2 level fewer than at 128), the paper's |Z| = 5, but
-# 2,000 demonstration steps (~53 planner episodes of ~38 steps) and batch 32 for 6 epochs: 6 x 56
-# = 336 step-1 gradient steps (the paper's batch 100 gave only 90 steps here, too few to leave
-# the mean-pixel-change plateau). Measured 2026-12-15, one thread, next to a second run: step 1
-# 5.3 min, the whole ILPO run 7.8 min and 1.0 GB; BCO (the paper's smaller Conv15 -> Conv30
-# embedding) on the same data. One level with deterministic physics and greedy evaluation makes
-# every evaluation episode the same, so one episode per evaluation is all the information there is.
+# 2,000 demonstration steps (~53 planner episodes of ~38 steps) and batch 32 for 15 epochs at
+# Adam lr 1e-3: 15 x 56 = 840 step-1 gradient steps. The paper's lr 2e-4 had thousands of steps;
+# with a few hundred it left G predicting "jump" or "not jump" only, so "right" from the spawn
+# got the same latent as "no-op" and the remap could not learn which one a latent meant (README,
+# Figure 5). One level with deterministic physics and greedy evaluation makes every evaluation
+# episode the same, so one episode per evaluation is all the information there is.
 #   build/ilpo run configs/coinrun_easy_cpu.yaml --out /tmp/coinrun-x      # ILPO, one seed
 #   build/ilpo run configs/coinrun_easy_cpu.yaml --set method=bco          # BCO
 #   build/ilpo sweep configs/paper/coinrun_cpu.yaml --jobs 2               # both, 5 seeds each
@@ -23,7 +23,8 @@ ilpo:
   net: conv
   latent_actions: 5
   batch_size: 32
-  epochs: 6
+  epochs: 15
+  lr: 1e-3
 bc:
   normalize: false  # images are already scaled to [0, 1]
 bco:

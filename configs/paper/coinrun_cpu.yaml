@@ -1,7 +1,7 @@
 # The paper's CoinRun comparison (Figure 5) at configs/coinrun_easy_cpu.yaml's CPU sizes: ILPO
 # against BCO on one easy 64 x 64 level, 5 seeds each, from the same planner demonstrations.
 #   build/ilpo sweep configs/paper/coinrun_cpu.yaml --jobs 2
-# Measured 2026-12-15 on this project's 2-core machine: 10 runs in 33m52s with --jobs 2 (README).
+# Timings and results: README, "CoinRun from pixels".
 name: paper_coinrun_cpu
 method: ilpo
 seeds: 1
@@ -16,7 +16,8 @@ ilpo:
   net: conv
   latent_actions: 5
   batch_size: 32
-  epochs: 6
+  epochs: 15
+  lr: 1e-3
 bc:
   normalize: false  # images are already scaled to [0, 1]
 bco:

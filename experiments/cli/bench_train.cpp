@@ -166,9 +166,10 @@ nets::LatentModelOptions model_options(nets::NetKind kind, std::vector<int64_t> 
 }
 
 /// Microseconds per Step1Trainer::step on random model-coordinate batches.
-double step1_step_us(const nets::LatentModelOptions& o, int64_t batch, int steps, int reps) {
+double step1_step_us(const nets::LatentModelOptions& o, int64_t batch, int steps, int reps,
+                     const methods::Step1Options& step1 = {}) {
   torch::manual_seed(0);
-  methods::Step1Trainer trainer(nets::LatentModel(o), methods::Step1Options{});
+  methods::Step1Trainer trainer(nets::LatentModel(o), step1);
   std::vector<int64_t> shape{batch};
   shape.insert(shape.end(), o.observation_shape.begin(), o.observation_shape.end());
   std::vector<torch::Tensor> states, deltas;
@@ -259,16 +260,19 @@ OnlineFigures online_figures(const std::string& env_name, const TrainBenchOption
 }
 
 /// The conv variant's step-1 step for 3 x size x size images, batch 100, or nothing when the
-/// conv networks are not available (make_encoder throws InputError for them).
-std::optional<double> conv_step_us(int64_t size, int64_t latents, const TrainBenchOptions& o,
-                                   std::string& why_not) {
+/// conv networks are not available (make_encoder throws InputError for them). `winners_only`:
+/// Step1Options::winners_only_backward.
+std::optional<double> conv_step_us(int64_t size, int64_t latents, bool winners_only,
+                                   const TrainBenchOptions& o, std::string& why_not) {
+  methods::Step1Options step1;
+  step1.winners_only_backward = winners_only;
   for (const auto& shape :
        {std::vector<int64_t>{3, size, size}, std::vector<int64_t>{size, size, 3}}) {
     try {
       auto opts = model_options(nets::NetKind::Conv, shape, latents);
       opts.latent_embedding = 120;    // the paper's image networks (as IlpoMethod builds them)
       nets::LatentModel probe(opts);  // throws for unsupported kinds or shapes
-      return step1_step_us(opts, 100, std::max(3, o.steps / 30), o.reps);
+      return step1_step_us(opts, 100, std::max(3, o.steps / 30), o.reps, step1);
     } catch (const InputError& e) {
       why_not = e.what();
     }
@@ -343,9 +347,16 @@ void bench_train(const TrainBenchOptions& o) {
     for (const int64_t size : {64, 128}) {
       std::string why_not;
       const std::string label = std::to_string(size) + "x" + std::to_string(size);
-      if (const auto us = conv_step_us(size, coinrun_latents, o, why_not)) {
-        std::printf("step 1 (conv)    %s batch 100: %.1f us/step\n", label.c_str(), *us);
+      if (const auto us = conv_step_us(size, coinrun_latents, true, o, why_not)) {
+        // The reference in the same invocation: back-propagating G over all B x |Z| latents.
+        const double full = conv_step_us(size, coinrun_latents, false, o, why_not).value();
+        std::printf(
+            "step 1 (conv)    %s batch 100: %.1f us/step (%.1f us backpropagating every latent: "
+            "%.2fx)\n",
+            label.c_str(), *us, full, full / *us);
         add("step1_gradient_step_conv", label, *us, "us", o.threads);
+        add("step1_gradient_step_conv_every_latent", label, full, "us", o.threads);
+        add("step1_conv_winners_only_speedup", label, full / *us, "x", o.threads);
       } else {
         std::printf("step 1 (conv)    %s: skipped (%s)\n", label.c_str(), why_not.c_str());
       }

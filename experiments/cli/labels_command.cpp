@@ -29,6 +29,7 @@ struct LabelsArgs {
   uint64_t seed = 0;
   std::string distance = "auto";
   std::string device = "cpu";
+  bool distances = false;  // also print each outcome's distance to every latent's prediction
 };
 
 std::vector<int> parse_walk(const std::string& text, int num_actions) {
@@ -83,15 +84,24 @@ void run_labels(const LabelsArgs& args) {
     std::printf("step %zu  pi(z|s):", t);
     for (int64_t z = 0; z < pz.size(0); ++z) std::printf(" %.2f", pz[z].item<double>());
     std::printf("  | labels:");
+    std::vector<torch::Tensor> rows;
     for (int a = 0; a < spec.num_actions; ++a) {
       const std::unique_ptr<envs::Env> branch = env->clone();
       const envs::StepResult r = branch->step(a);
       const torch::Tensor s2 = tensor(r.observation);
-      const int64_t z = methods::closest_latents(model, s, s2, distance).item<int64_t>();
-      std::printf(" a%d->z%lld (%.1f)", a, static_cast<long long>(z),
+      const torch::Tensor d = methods::latent_distances(model, s, s2, distance)[0].cpu();
+      rows.push_back(d);
+      std::printf(" a%d->z%lld (%.1f)", a, static_cast<long long>(d.argmin().item<int64_t>()),
                   (s2 - s).abs().sum().item<double>());
     }
     std::printf("\n");
+    if (args.distances)
+      for (int a = 0; a < spec.num_actions; ++a) {
+        std::printf("    a%d distance to z0..:", a);
+        const torch::Tensor& d = rows[static_cast<size_t>(a)];
+        for (int64_t z = 0; z < d.size(0); ++z) std::printf(" %.4g", d[z].item<double>());
+        std::printf("\n");
+      }
     if (t == walk.size()) break;
     const envs::StepResult r = env->step(walk[t]);
     if (r.terminated || r.truncated) {
@@ -119,6 +129,8 @@ void add_labels_command(CLI::App& app) {
   cmd->add_option("--distance", args->distance, "label distance: auto, state or embedding")
       ->check(CLI::IsMember({"auto", "state", "embedding"}));
   cmd->add_option("--device", args->device, "cpu or cuda");
+  cmd->add_flag("--distances", args->distances,
+                "also print each outcome's squared distance to every latent's prediction");
   cmd->callback([args] { run_labels(*args); });
 }
 

@@ -39,17 +39,27 @@ ConvGeneratorImpl::ConvGeneratorImpl(const GeneratorOptions& options)
 
 torch::Tensor ConvGeneratorImpl::forward(const torch::Tensor& embedding,
                                          const std::vector<torch::Tensor>& skips) {
+  const torch::Tensor all =
+      torch::arange(options_.latents, embedding.options().dtype(torch::kInt64));
+  return decode(embedding, all.unsqueeze(0).expand({embedding.size(0), options_.latents}), skips);
+}
+
+torch::Tensor ConvGeneratorImpl::decode(const torch::Tensor& embedding,
+                                        const torch::Tensor& latents,
+                                        const std::vector<torch::Tensor>& skips) {
+  check_decode_latents(embedding, latents);
   const double leak = options_.leak;
-  const int64_t batch = embedding.size(0), z = options_.latents;
+  const int64_t batch = embedding.size(0), k = latents.size(1);
   const int64_t c = layout_.embedding_shape[0], h = layout_.embedding_shape[1],
                 w = layout_.embedding_shape[2], l = options_.latent_embedding;
   // fc_latent applied to eye(Z) is its weight's transpose plus the bias: Z x latent_embedding.
-  const torch::Tensor latent = torch::leaky_relu(fc_latent->weight.t() + fc_latent->bias, leak);
+  const torch::Tensor table = torch::leaky_relu(fc_latent->weight.t() + fc_latent->bias, leak);
+  const torch::Tensor latent = table.index_select(0, latents.reshape({-1}));  // B*K x l
   const torch::Tensor state = torch::leaky_relu(embedding, leak).reshape({batch, 1, c, h, w});
-  torch::Tensor x = torch::cat({state.expand({batch, z, c, h, w}),
-                                latent.reshape({1, z, l, 1, 1}).expand({batch, z, l, h, w})},
+  torch::Tensor x = torch::cat({state.expand({batch, k, c, h, w}),
+                                latent.reshape({batch, k, l, 1, 1}).expand({batch, k, l, h, w})},
                                2)
-                        .reshape({batch * z, c + l, h, w});
+                        .reshape({batch * k, c + l, h, w});
   const size_t levels = deconvs_.size();
   if (options_.skip_connections && skips.size() != levels - 1)
     throw InputError("conv generator: skip connections need the encoder's " +
@@ -58,14 +68,15 @@ torch::Tensor ConvGeneratorImpl::forward(const torch::Tensor& embedding,
   for (size_t i = 0; i < levels; ++i) {
     torch::Tensor y = deconvs_[i]->forward(x);
     if (options_.skip_connections && i > 0) {
+      // The skip's part depends on the state alone: computed once per row, added to its K.
       const torch::Tensor from_skip = skip_deconvs_[i - 1]->forward(skips[levels - 1 - i]);
-      y = (y.view({batch, z, y.size(1), y.size(2), y.size(3)}) + from_skip.unsqueeze(1))
-              .view({batch * z, y.size(1), y.size(2), y.size(3)});
+      y = (y.view({batch, k, y.size(1), y.size(2), y.size(3)}) + from_skip.unsqueeze(1))
+              .view({batch * k, y.size(1), y.size(2), y.size(3)});
     }
     x = i + 1 < levels ? torch::leaky_relu(y, leak) : y;
   }
   const auto& out = options_.output_shape;
-  return x.reshape({batch, z, out[0], out[1], out[2]});
+  return x.reshape({batch, k, out[0], out[1], out[2]});
 }
 
 }  // namespace ilpo::nets

@@ -32,6 +32,8 @@ class ConvGeneratorImpl : public GeneratorImpl {
   /// levels (ilpo::InputError otherwise); without, it is ignored.
   torch::Tensor forward(const torch::Tensor& embedding,
                         const std::vector<torch::Tensor>& skips = {}) override;
+  torch::Tensor decode(const torch::Tensor& embedding, const torch::Tensor& latents,
+                       const std::vector<torch::Tensor>& skips = {}) override;
   int64_t num_latents() const override { return options_.latents; }
   const ConvLayout& layout() const { return layout_; }
 

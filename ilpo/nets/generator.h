@@ -42,9 +42,17 @@ class GeneratorImpl : public torch::nn::Module {
  public:
   virtual torch::Tensor forward(const torch::Tensor& embedding,
                                 const std::vector<torch::Tensor>& skips = {}) = 0;
+  /// G for chosen latents only: `latents` is int64 B x K, row b's own K latents, and the result
+  /// B x K x output_shape holds G(E(s_b), latents[b][k]), the same values forward() gives for
+  /// them. Step 1 uses it to run G's backward over each row's winning latent alone.
+  virtual torch::Tensor decode(const torch::Tensor& embedding, const torch::Tensor& latents,
+                               const std::vector<torch::Tensor>& skips = {}) = 0;
   virtual int64_t num_latents() const = 0;
 };
 TORCH_MODULE(Generator);
+
+/// Throws std::invalid_argument unless `latents` is int64 B x K for an embedding of B rows.
+void check_decode_latents(const torch::Tensor& embedding, const torch::Tensor& latents);
 
 /// The generator variant `options.kind` selects. Throws ilpo::InputError for an output shape the
 /// variant cannot produce.

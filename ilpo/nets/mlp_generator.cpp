@@ -50,4 +50,17 @@ torch::Tensor MlpGeneratorImpl::forward(const torch::Tensor& embedding,
   return fc_out(torch::leaky_relu(hidden, leak));
 }
 
+torch::Tensor MlpGeneratorImpl::decode(const torch::Tensor& embedding, const torch::Tensor& latents,
+                                       const std::vector<torch::Tensor>& /*skips*/) {
+  check_decode_latents(embedding, latents);
+  const double leak = options_.leak;
+  const int64_t batch = embedding.size(0), k = latents.size(1);
+  const torch::Tensor latent = torch::leaky_relu(fc_latent->weight.t() + fc_latent->bias, leak);
+  const torch::Tensor latent_part =
+      fc_hidden_latent(latent).index_select(0, latents.reshape({-1})).view({batch, k, -1});
+  const torch::Tensor hidden =
+      fc_hidden_state(torch::leaky_relu(embedding, leak)).unsqueeze(1) + latent_part;
+  return fc_out(torch::leaky_relu(hidden, leak));
+}
+
 }  // namespace ilpo::nets

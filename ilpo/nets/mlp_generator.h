@@ -16,6 +16,9 @@ class MlpGeneratorImpl : public GeneratorImpl {
   /// B x embedding -> B x Z x D.
   torch::Tensor forward(const torch::Tensor& embedding,
                         const std::vector<torch::Tensor>& skips = {}) override;
+  /// B x K chosen latents -> B x K x D (always in the split form; the same function).
+  torch::Tensor decode(const torch::Tensor& embedding, const torch::Tensor& latents,
+                       const std::vector<torch::Tensor>& skips = {}) override;
   int64_t num_latents() const override { return options_.latents; }
   const GeneratorOptions& options() const { return options_; }
 

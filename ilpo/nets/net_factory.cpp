@@ -31,6 +31,13 @@ Encoder make_encoder(const EncoderOptions& options) {
   throw InputError("encoder: unknown network kind");
 }
 
+void check_decode_latents(const torch::Tensor& embedding, const torch::Tensor& latents) {
+  if (latents.dim() != 2 || latents.size(0) != embedding.size(0) ||
+      latents.scalar_type() != torch::kInt64)
+    throw std::invalid_argument("generator decode: latents must be int64 B x K for B = " +
+                                std::to_string(embedding.size(0)) + " embeddings");
+}
+
 Generator make_generator(const GeneratorOptions& options) {
   switch (options.kind) {
     case NetKind::Mlp:

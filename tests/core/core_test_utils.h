@@ -1,12 +1,14 @@
 #pragma once
 // What the core tests share: demonstrations made here rather than read from a dataset (so the
-// tests depend on nothing but envs/), a temporary directory, and small lookups.
+// tests depend on nothing but envs/), a temporary directory, small lookups, and gradients by
+// parameter name.
 
 #include <unistd.h>
 
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -18,6 +20,7 @@
 #include "envs/registry.h"
 #include "ilpo/data/transitions.h"
 #include "ilpo/methods/method.h"
+#include "ilpo/nets/latent_model.h"
 
 namespace ilpo::test {
 
@@ -95,6 +98,19 @@ inline data::Transitions cartpole_demos(int64_t transitions, double noise, uint6
   t.actions = torch::from_blob(a.data(), {n}, torch::kInt64).clone();
   t.rewards = torch::from_blob(r.data(), {n}, torch::kFloat32).clone();
   return t;
+}
+
+/// Every parameter's gradient of `loss` by name (zeros where none reaches it), for comparing two
+/// formulations of the same loss.
+inline std::map<std::string, torch::Tensor> gradients_by_name(nets::LatentModel& model,
+                                                              const torch::Tensor& loss) {
+  model->zero_grad();
+  loss.backward();
+  std::map<std::string, torch::Tensor> g;
+  for (const auto& p : model->named_parameters())
+    g[p.key()] =
+        p.value().grad().defined() ? p.value().grad().clone() : torch::zeros_like(p.value());
+  return g;
 }
 
 }  // namespace ilpo::test

@@ -13,6 +13,8 @@
 #include "ilpo/nets/conv_layout.h"
 #include "ilpo/nets/latent_model.h"
 
+#include "core_test_utils.h"
+
 using namespace ilpo;
 
 namespace {
@@ -191,4 +193,44 @@ TEST_CASE("conv step-1 step time at 64 and 128, batch 100", "[.bench][conv]") {
     }
   }
   torch::set_num_threads(previous_threads);
+}
+
+TEST_CASE("decode gives forward's deltas for chosen latents", "[conv]") {
+  torch::manual_seed(4);
+  for (const nets::NetKind kind : {nets::NetKind::Conv, nets::NetKind::Mlp}) {
+    nets::LatentModelOptions o = conv_model(64, 4);
+    if (kind == nets::NetKind::Mlp) o.kind = kind, o.observation_shape = {6};
+    nets::LatentModel model(o);
+    const torch::Tensor s =
+        kind == nets::NetKind::Conv ? torch::rand({3, 3, 64, 64}) : torch::randn({3, 6});
+    const nets::EncoderFeatures f = model->encoder->forward_features(s);
+    const torch::Tensor all = model->generator->forward(f.embedding, f.levels);
+    const torch::Tensor chosen = torch::tensor({3, 0, 2, 2, 1, 1}, torch::kInt64).view({3, 2});
+    const torch::Tensor some = model->generator->decode(f.embedding, chosen, f.levels);
+    REQUIRE(some.size(1) == 2);
+    for (int64_t b = 0; b < 3; ++b)
+      for (int64_t k = 0; k < 2; ++k)
+        CHECK((some[b][k] - all[b][chosen[b][k].item<int64_t>()]).abs().max().item<double>() <
+              1e-5);
+    CHECK_THROWS_AS(model->generator->decode(f.embedding, chosen.narrow(0, 0, 2), f.levels),
+                    std::invalid_argument);
+  }
+}
+
+TEST_CASE("step 1's winners-only pass has the losses and gradients of the full one", "[conv]") {
+  torch::manual_seed(5);
+  nets::LatentModel model(conv_model(64, 3));
+  const torch::Tensor s = torch::rand({4, 3, 64, 64});
+  const torch::Tensor delta = (torch::rand({4, 3, 64, 64}) - s) * 0.5;
+  const methods::Step1Losses full = methods::step1_losses(*model, s, delta);
+  const methods::Step1Losses winners = methods::step1_losses_winners_only(*model, s, delta);
+  CHECK(winners.l_min.item<double>() == Approx(full.l_min.item<double>()).epsilon(1e-5));
+  CHECK(winners.l_exp.item<double>() == Approx(full.l_exp.item<double>()).epsilon(1e-5));
+  const auto full_grads = test::gradients_by_name(model, full.l_min + full.l_exp);
+  const auto winner_grads = test::gradients_by_name(model, winners.l_min + winners.l_exp);
+  for (const auto& [name, g] : full_grads) {
+    INFO(name);
+    CHECK((winner_grads.at(name) - g).abs().max().item<double>() <=
+          1e-6 + 1e-4 * g.abs().max().item<double>());
+  }
 }

@@ -9,6 +9,8 @@
 #include "ilpo/common/seeding.h"
 #include "ilpo/methods/ilpo/step1_trainer.h"
 
+#include "core_test_utils.h"
+
 using namespace ilpo;
 
 namespace {
@@ -28,16 +30,6 @@ methods::Step1Losses reference_losses(const nets::LatentModelOutput& out,
   const torch::Tensor p = torch::softmax(out.logits, -1);
   const torch::Tensor expectation = (p.unsqueeze(-1) * out.deltas.detach()).sum(1);
   return {std::get<0>(err.min(1)).mean(), (target - expectation).pow(2).sum(-1).mean()};
-}
-
-std::map<std::string, torch::Tensor> grads_of(nets::LatentModel& model, const torch::Tensor& loss) {
-  model->zero_grad();
-  loss.backward();
-  std::map<std::string, torch::Tensor> g;
-  for (const auto& p : model->named_parameters())
-    g[p.key()] =
-        p.value().grad().defined() ? p.value().grad().clone() : torch::zeros_like(p.value());
-  return g;
 }
 
 bool starts_with(const std::string& s, const std::string& prefix) {
@@ -80,11 +72,12 @@ TEST_CASE("the fused losses agree with the plain formulation, values and gradien
   CHECK(fused.l_min.item<double>() == Approx(plain.l_min.item<double>()).epsilon(1e-5));
   CHECK(fused.l_exp.item<double>() == Approx(plain.l_exp.item<double>()).epsilon(1e-5));
   for (int which = 0; which < 2; ++which) {
-    const auto gf = grads_of(model, which == 0 ? methods::step1_losses(*model, s, d).l_min
-                                               : methods::step1_losses(*model, s, d).l_exp);
+    const auto gf =
+        test::gradients_by_name(model, which == 0 ? methods::step1_losses(*model, s, d).l_min
+                                                  : methods::step1_losses(*model, s, d).l_exp);
     const auto out = model->forward(s);
     const auto ref = reference_losses(out, d);
-    const auto gr = grads_of(model, which == 0 ? ref.l_min : ref.l_exp);
+    const auto gr = test::gradients_by_name(model, which == 0 ? ref.l_min : ref.l_exp);
     for (const auto& [name, g] : gr) {
       INFO((which == 0 ? "L_min " : "L_exp ") << name);
       CHECK((gf.at(name) - g).abs().max().item<double>() <=
@@ -97,8 +90,8 @@ TEST_CASE("L_exp leaves G untouched and L_min leaves pi untouched", "[ilpo][step
   nets::LatentModel model = make_model(4, 2, 5);
   const torch::Tensor s = torch::randn({32, 4});
   const torch::Tensor d = torch::randn({32, 4});
-  const auto g_exp = grads_of(model, methods::step1_losses(*model, s, d).l_exp);
-  const auto g_min = grads_of(model, methods::step1_losses(*model, s, d).l_min);
+  const auto g_exp = test::gradients_by_name(model, methods::step1_losses(*model, s, d).l_exp);
+  const auto g_min = test::gradients_by_name(model, methods::step1_losses(*model, s, d).l_min);
   int generator_params = 0, policy_params = 0;
   for (const auto& [name, g] : g_exp) {
     INFO(name);

@@ -1,5 +1,8 @@
 // `ilpo labels`: step 2's latent label for every action at the states of a walk, from a real
 // CartPole-v1 run's step-1 checkpoint; bad input exits 2.
+#include <sstream>
+#include <vector>
+
 #include <catch2/catch.hpp>
 
 #include "cli_support.h"
@@ -27,6 +30,25 @@ TEST_CASE("ilpo labels labels each action's outcome along a walk", "[cli][labels
     CHECK_THAT(line, !Catch::Contains(" a2->z"));  // CartPole has two actions
   }
   CHECK_THAT(r.output, Catch::Contains("state distance"));  // auto, for vectors
+
+  // --distances: each outcome's distance to every latent, whose smallest is the printed label.
+  const CommandResult d =
+      run_ilpo("labels " + out + "/seed_0 --env CartPole-v1 --walk 1 --distances");
+  INFO(d.output);
+  REQUIRE(d.status == 0);
+  const auto labelled = lines_starting_with(d.output, "step ");
+  const auto rows = lines_starting_with(d.output, "    a");
+  REQUIRE(labelled.size() == 2);
+  REQUIRE(rows.size() == 4);  // 2 states x 2 actions
+  for (size_t i = 0; i < rows.size(); ++i) {
+    std::stringstream values(rows[i].substr(rows[i].find(':') + 1));
+    std::vector<double> distances;
+    for (double v; values >> v;) distances.push_back(v);
+    REQUIRE(distances.size() == 2);  // |Z| = CartPole's 2 actions
+    const size_t closest = distances[0] <= distances[1] ? 0 : 1;
+    const std::string label = "a" + std::to_string(i % 2) + "->z" + std::to_string(closest);
+    CHECK_THAT(labelled[i / 2], Catch::Contains(label));
+  }
 
   // Bad input: one line naming what was wrong, exit 2.
   const CommandResult bad_action =

@@ -4,8 +4,8 @@
 
 namespace ilpo::methods {
 
-torch::Tensor closest_latents(nets::LatentModelImpl& model, const torch::Tensor& raw_states,
-                              const torch::Tensor& raw_next_states, LabelDistance distance) {
+torch::Tensor latent_distances(nets::LatentModelImpl& model, const torch::Tensor& raw_states,
+                               const torch::Tensor& raw_next_states, LabelDistance distance) {
   torch::NoGradGuard no_grad;
   distance = resolve_label_distance(distance, model.options().kind == nets::NetKind::Conv);
   const torch::Tensor states = model.to_model_states(raw_states);
@@ -13,7 +13,7 @@ torch::Tensor closest_latents(nets::LatentModelImpl& model, const torch::Tensor&
   if (distance == LabelDistance::State) {
     // ||s' - (s + G)|| in model coordinates is ||Δ_model - G||: the metric L_min assigns by.
     const torch::Tensor target = model.to_model_deltas(raw_next_states - raw_states).flatten(1);
-    return (deltas.flatten(2) - target.unsqueeze(1)).square().sum(-1).argmin(1);
+    return (deltas.flatten(2) - target.unsqueeze(1)).square().sum(-1);
   }
   const int64_t batch = raw_states.size(0), z = deltas.size(1);
   const torch::Tensor predicted =
@@ -25,7 +25,12 @@ torch::Tensor closest_latents(nets::LatentModelImpl& model, const torch::Tensor&
           .view({batch, z, -1});
   const torch::Tensor next_embedding =
       model.encoder->forward(model.to_model_states(raw_next_states));
-  return (predicted_embedding - next_embedding.unsqueeze(1)).square().sum(-1).argmin(1);
+  return (predicted_embedding - next_embedding.unsqueeze(1)).square().sum(-1);
+}
+
+torch::Tensor closest_latents(nets::LatentModelImpl& model, const torch::Tensor& raw_states,
+                              const torch::Tensor& raw_next_states, LabelDistance distance) {
+  return latent_distances(model, raw_states, raw_next_states, distance).argmin(1);
 }
 
 LabelAgreement label_agreement(const torch::Tensor& latents, const torch::Tensor& actions,

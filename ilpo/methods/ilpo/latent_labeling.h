@@ -12,6 +12,13 @@
 
 namespace ilpo::methods {
 
+/// The squared distance between s' and each latent's prediction s + G(E_p(s), z), for raw states
+/// B x ... and raw next states B x ...: float B x Z on the model's device. No gradients. See
+/// LabelDistance for the metric (Auto: embedding distance for conv models, state distance for
+/// mlp ones).
+torch::Tensor latent_distances(nets::LatentModelImpl& model, const torch::Tensor& raw_states,
+                               const torch::Tensor& raw_next_states, LabelDistance distance);
+
 /// z_t = argmin_z distance(s', s + G(E_p(s), z)) for raw states B x ... and raw next states
 /// B x ...; returns int64 B on the model's device. No gradients. See LabelDistance for the metric
 /// (Auto: embedding distance for conv models, state distance for mlp ones).

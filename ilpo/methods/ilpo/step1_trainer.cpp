@@ -67,6 +67,25 @@ Step1Losses step1_losses(nets::LatentModelImpl& model, const torch::Tensor& mode
   return step1_losses(model.forward(model_states), model_deltas);
 }
 
+Step1Losses step1_losses_winners_only(nets::LatentModelImpl& model,
+                                      const torch::Tensor& model_states,
+                                      const torch::Tensor& model_deltas) {
+  const nets::EncoderFeatures features = model.encoder->forward_features(model_states);
+  const torch::Tensor target = model_deltas.flatten(1);
+  const double batch = static_cast<double>(target.size(0));
+  torch::Tensor all;  // B x Z x F, values only
+  {
+    torch::NoGradGuard no_grad;
+    all = model.generator->forward(features.embedding, features.levels).flatten(2);
+  }
+  const torch::Tensor winner = (all - target.unsqueeze(1)).square().sum(-1).argmin(1, true);
+  const torch::Tensor g = model.generator->decode(features.embedding, winner, features.levels);
+  const torch::Tensor l_min = (g.flatten(2).squeeze(1) - target).square().sum() / batch;
+  const torch::Tensor p = torch::softmax(model.policy(features.embedding), 1);
+  const torch::Tensor residual = torch::bmm(p.unsqueeze(1), all).squeeze(1) - target;
+  return {l_min, residual.square().sum() / batch};
+}
+
 double evaluate_l_min(nets::LatentModelImpl& model, const torch::Tensor& model_states,
                       const torch::Tensor& model_deltas, int64_t chunk) {
   torch::NoGradGuard no_grad;
@@ -113,7 +132,12 @@ Step1Losses Step1Trainer::step(const torch::Tensor& model_states,
     return {torch::scalar_tensor(values.l_min, torch::kFloat64),
             torch::scalar_tensor(values.l_exp, torch::kFloat64)};
   }
-  Step1Losses losses = step1_losses(*model_, model_states, model_deltas);
+  // The conv generator's B x Z decode dominates a step: back-propagate through the winners only.
+  // MLPs on the CPU take the kernel above, which does the same by hand.
+  const bool winners_only =
+      options_.winners_only_backward && model_->options().kind == nets::NetKind::Conv;
+  Step1Losses losses = winners_only ? step1_losses_winners_only(*model_, model_states, model_deltas)
+                                    : step1_losses(*model_, model_states, model_deltas);
   optimizer_->zero_grad();
   torch::autograd::backward({losses.l_min, losses.l_exp});
   optimizer_->step();

@@ -33,6 +33,10 @@ struct Step1Options {
   /// the same losses and gradients (to float rounding), 2-2.7x faster per step at the paper's
   /// vector sizes. Models it does not support always use autograd.
   bool fused_mlp_kernel = true;
+  /// Conv models: step1_losses_winners_only, G's backward over each row's winning latent only
+  /// (the same gradients; `ilpo bench train --only conv` measures the difference). Off: the
+  /// fused loss node over all B x |Z| latents, as MLP models on the autograd path always use.
+  bool winners_only_backward = true;
 };
 
 /// The two losses of one batch (scalar tensors, attached to the graph).
@@ -46,6 +50,15 @@ Step1Losses step1_losses(nets::LatentModelImpl& model, const torch::Tensor& mode
                          const torch::Tensor& model_deltas);
 /// Same as step1_losses but from an existing forward pass's output.
 Step1Losses step1_losses(const nets::LatentModelOutput& out, const torch::Tensor& model_deltas);
+
+/// The same losses, and the same gradients, with G's backward run over each row's winning latent
+/// alone. L_min's gradient reaches G only at argmin_z and L_exp's stops at G, so G for all
+/// B x Z latents is needed as values only: they are computed without a graph, and the B winners
+/// again with one. For the conv generator, whose B x Z decode is most of a step, that replaces
+/// a forward and backward over B x Z images by a forward over B x Z and both over B.
+Step1Losses step1_losses_winners_only(nets::LatentModelImpl& model,
+                                      const torch::Tensor& model_states,
+                                      const torch::Tensor& model_deltas);
 
 /// mean_b min_z ||Δ - G||² over all rows, without gradients, `chunk` rows per forward pass.
 double evaluate_l_min(nets::LatentModelImpl& model, const torch::Tensor& model_states,
