@@ -1,8 +1,11 @@
 // `ilpo labels RUN/seed_S --env NAME [--walk A,B,...]`: which latent step 2 would label each
 // action's outcome with, at the reset state and at the states a fixed action sequence reaches.
 // When several actions share a latent at a state, step 2 cannot learn which of them the latent
-// means there; this is how the CoinRun spawn problem was found (README, Figure 5).
+// means there; this is how the CoinRun spawn problem was found (README, Figure 5). Given a run's
+// seed directory with step 2's checkpoint, it also prints the remap's action for each latent.
 #include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include <torch/torch.h>
@@ -66,6 +69,12 @@ void run_labels(const LabelsArgs& args) {
       common::network_observation_shape(spec.observation_space))
     throw InputError(path + ": the model reads observations of another shape than " + args.env +
                      "'s");
+  // A seed directory with step 2's checkpoint too: also print what its remap does per latent.
+  std::optional<checkpoint::Step2Checkpoint> step2;
+  const std::filesystem::path step2_file =
+      std::filesystem::path(args.checkpoint) / methods::IlpoMethod::kStep2CheckpointFile;
+  if (std::filesystem::is_directory(args.checkpoint) && std::filesystem::exists(step2_file))
+    step2 = checkpoint::load_step2(step2_file.string(), device);
   torch::NoGradGuard no_grad;
   model.eval();
   const auto tensor = [&](const envs::Observation& o) {
@@ -84,21 +93,37 @@ void run_labels(const LabelsArgs& args) {
     std::printf("step %zu  pi(z|s):", t);
     for (int64_t z = 0; z < pz.size(0); ++z) std::printf(" %.2f", pz[z].item<double>());
     std::printf("  | labels:");
-    std::vector<torch::Tensor> rows;
+    std::vector<torch::Tensor> distance_rows;
     for (int a = 0; a < spec.num_actions; ++a) {
       const std::unique_ptr<envs::Env> branch = env->clone();
       const envs::StepResult r = branch->step(a);
       const torch::Tensor s2 = tensor(r.observation);
       const torch::Tensor d = methods::latent_distances(model, s, s2, distance)[0].cpu();
-      rows.push_back(d);
+      distance_rows.push_back(d);
       std::printf(" a%d->z%lld (%.1f)", a, static_cast<long long>(d.argmin().item<int64_t>()),
                   (s2 - s).abs().sum().item<double>());
+    }
+    if (step2) {
+      // π_ξ(a|z, s) for every z: its most likely action and that action's probability.
+      const torch::Tensor model_s = step2->model->to_model_states(s);
+      const int64_t latents = step2->model->num_latents();
+      const torch::Tensor all = torch::arange(latents, torch::kInt64).to(device);
+      std::vector<int64_t> rows = model_s.sizes().vec();
+      rows[0] = latents;
+      const torch::Tensor probs =
+          torch::softmax(step2->remap->forward(model_s.expand(rows), all), 1).cpu();
+      std::printf("  | remap:");
+      for (int64_t z = 0; z < latents; ++z) {
+        const int64_t a = probs[z].argmax().item<int64_t>();
+        std::printf(" z%lld->a%lld (%.2f)", static_cast<long long>(z), static_cast<long long>(a),
+                    probs[z][a].item<double>());
+      }
     }
     std::printf("\n");
     if (args.distances)
       for (int a = 0; a < spec.num_actions; ++a) {
         std::printf("    a%d distance to z0..:", a);
-        const torch::Tensor& d = rows[static_cast<size_t>(a)];
+        const torch::Tensor& d = distance_rows[static_cast<size_t>(a)];
         for (int64_t z = 0; z < d.size(0); ++z) std::printf(" %.4g", d[z].item<double>());
         std::printf("\n");
       }
@@ -118,7 +143,9 @@ void add_labels_command(CLI::App& app) {
   auto args = std::make_shared<LabelsArgs>();
   auto* cmd = app.add_subcommand(
       "labels", "step 2's latent label for each action's outcome at states of an episode");
-  cmd->add_option("checkpoint", args->checkpoint, "ilpo_step1.pt, or a run's seed_S directory")
+  cmd->add_option("checkpoint", args->checkpoint,
+                  "ilpo_step1.pt, or a run's seed_S directory (then also the remap of its "
+                  "ilpo_step2.pt)")
       ->required();
   cmd->add_option("--env", args->env, "environment name")->required();
   cmd->add_option("--env-param", args->env_params, "key=value,... environment parameters");

@@ -105,6 +105,9 @@ const std::vector<ConfigKey>& config_schema() {
       {"ilpo.remap_lr", T::Double, "2e-3", "step-2 Adam learning rate", 0, 1},
       {"ilpo.epsilon", T::Double, "0.2", "probability of a random action while learning online", 0,
        1},
+      {"ilpo.remap_importance_weights", T::Bool, "false",
+       "step 2: weight each remap row by 1 / P(its action under the epsilon-greedy policy), so the "
+       "remap learns which action yields a latent, not which one the greedy policy repeats"},
       {"ilpo.label_distance",
        T::Choice,
        "auto",

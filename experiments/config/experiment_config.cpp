@@ -53,6 +53,7 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
   o.step2_batch_size = tree.get_int("ilpo.remap_batch_size");
   o.step2_adam.lr = tree.get_double("ilpo.remap_lr");
   o.epsilon = tree.get_double("ilpo.epsilon");
+  o.remap_importance_weights = tree.get_bool("ilpo.remap_importance_weights");
   o.label_distance = methods::parse_label_distance(tree.get_string("ilpo.label_distance"));
   o.threads = c.threads;
   o.device = c.device;

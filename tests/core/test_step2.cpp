@@ -1,4 +1,8 @@
 // ILPO step 2: closest-latent labels, their diagnostic agreement, and the remapping learner.
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
 #include <torch/torch.h>
 #include <catch2/catch.hpp>
 
@@ -31,6 +35,24 @@ nets::LatentModel two_move_model() {
   params["generator.fc_out.weight"][0][0] = 1.0f;
   params["generator.fc_out.weight"][0][1] = -1.0f;
   return model;
+}
+
+// A vector remap π_ξ(a | z, s) and its learner, seeded.
+struct RemapUnderTest {
+  nets::ActionRemap remap{nullptr};
+  std::unique_ptr<methods::RemapLearner> learner;
+};
+RemapUnderTest vector_remap(int64_t dims, int64_t latents, int64_t actions, uint64_t seed) {
+  nets::ActionRemapOptions ro;
+  ro.observation_shape = {dims};
+  ro.latents = latents;
+  ro.num_actions = actions;
+  RemapUnderTest r;
+  r.remap = nets::ActionRemap(ro);
+  methods::RemapLearnerOptions lo;
+  lo.seed = seed;
+  r.learner = std::make_unique<methods::RemapLearner>(r.remap, lo);
+  return r;
 }
 
 }  // namespace
@@ -75,14 +97,10 @@ TEST_CASE("the remapping learner recovers a permuted latent-to-action map",
   common::set_torch_threads(1);
   torch::manual_seed(5);
   const std::vector<int64_t> perm{2, 0, 3, 1};
-  nets::ActionRemapOptions ro;
-  ro.observation_shape = {4};
-  ro.latents = 4;
-  ro.num_actions = 4;
-  nets::ActionRemap remap(ro);
-  methods::RemapLearnerOptions lo;
-  lo.seed = 6;
-  methods::RemapLearner learner(remap, lo);
+  RemapUnderTest r = vector_remap(4, 4, 4, 6);
+  nets::ActionRemap& remap = r.remap;
+  methods::RemapLearner& learner = *r.learner;
+  const methods::RemapLearnerOptions lo;
   envs::Rng rng(7);
   std::optional<double> first_loss, last_loss;
   for (int t = 0; t < 400; ++t) {
@@ -103,6 +121,37 @@ TEST_CASE("the remapping learner recovers a permuted latent-to-action map",
   const double accuracy =
       remap->forward(s, z).argmax(1).eq(expected).to(torch::kFloat64).mean().item<double>();
   CHECK(accuracy > 0.97);
+}
+
+TEST_CASE("row weights decide which action the remap learns for an ambiguous latent",
+          "[ilpo][step2][learning]") {
+  // One state and one latent, action 0 in 90 rows and action 1 in 10: the plain loss learns the
+  // majority, and weights of 1 and 20 (a greedy action against a rarely explored one under
+  // remap_importance_weights) learn action 1.
+  common::set_torch_threads(1);
+  const auto learned_action = [](bool weighted) {
+    torch::manual_seed(8);
+    RemapUnderTest r = vector_remap(3, 2, 2, 9);
+    methods::RemapLearner& learner = *r.learner;
+    const torch::Tensor s = torch::tensor({0.5f, -1.0f, 2.0f});
+    for (int i = 0; i < 100; ++i) {
+      const int64_t action = i % 10 == 0 ? 1 : 0;
+      learner.add(s, 1, action, weighted && action == 1 ? 20.0 : 1.0);
+    }
+    for (int i = 0; i < 300; ++i) learner.update();
+    torch::NoGradGuard no_grad;
+    const torch::Tensor logits =
+        r.remap->forward(s.unsqueeze(0), torch::tensor({int64_t{1}}, torch::kInt64));
+    return logits.argmax(1).item<int64_t>();
+  };
+  CHECK(learned_action(false) == 0);
+  CHECK(learned_action(true) == 1);
+
+  nets::ActionRemapOptions ro;
+  ro.observation_shape = {3};
+  methods::RemapLearner learner(nets::ActionRemap(ro), methods::RemapLearnerOptions{});
+  CHECK_THROWS_AS(learner.add(torch::zeros({3}), 0, 0, 0.0), std::invalid_argument);
+  CHECK_THROWS_AS(learner.add(torch::zeros({3}), 0, 0, std::nan("")), std::invalid_argument);
 }
 
 TEST_CASE("the remapping buffer keeps what it was given", "[ilpo][step2]") {

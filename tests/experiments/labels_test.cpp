@@ -28,7 +28,14 @@ TEST_CASE("ilpo labels labels each action's outcome along a walk", "[cli][labels
     CHECK_THAT(line, Catch::Contains("pi(z|s):") && Catch::Contains(" a0->z") &&
                          Catch::Contains(" a1->z"));
     CHECK_THAT(line, !Catch::Contains(" a2->z"));  // CartPole has two actions
+    // The seed directory holds step 2's checkpoint too: its remap's action for each latent.
+    CHECK_THAT(line, Catch::Contains("| remap: z0->a") && Catch::Contains(" z1->a"));
   }
+  // Given the step-1 file alone there is no remap to show.
+  const CommandResult step1_only =
+      run_ilpo("labels " + out + "/seed_0/ilpo_step1.pt --env CartPole-v1");
+  REQUIRE(step1_only.status == 0);
+  CHECK_THAT(step1_only.output, !Catch::Contains("remap:"));
   CHECK_THAT(r.output, Catch::Contains("state distance"));  // auto, for vectors
 
   // --distances: each outcome's distance to every latent, whose smallest is the printed label.

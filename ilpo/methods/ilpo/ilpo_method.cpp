@@ -191,13 +191,23 @@ torch::Tensor IlpoMethod::greedy_actions(const torch::Tensor& raw_states) {
 int IlpoMethod::act_online(const envs::Env&, const envs::Observation& observation) {
   require_trained("act_online");
   ++acted_;
-  if (explore_rng_.bernoulli(options_.epsilon)) {
+  const auto greedy = [&] {
+    return static_cast<int>(
+        greedy_actions(common::observation_tensor(observation, 1, spec_.observation_space, device_))
+            .item<int64_t>());
+  };
+  const double eps = options_.epsilon, uniform = eps / static_cast<double>(spec_.num_actions);
+  if (explore_rng_.bernoulli(eps)) {
     ++explored_;
-    return explore_rng_.uniform_int(spec_.num_actions);
+    last_action_ = explore_rng_.uniform_int(spec_.num_actions);
+    // The greedy action's probability includes 1 - ε: needed only for the weights.
+    last_action_probability_ =
+        uniform + (options_.remap_importance_weights && last_action_ == greedy() ? 1.0 - eps : 0.0);
+    return last_action_;
   }
-  return static_cast<int>(
-      greedy_actions(common::observation_tensor(observation, 1, spec_.observation_space, device_))
-          .item<int64_t>());
+  last_action_ = greedy();
+  last_action_probability_ = uniform + 1.0 - eps;
+  return last_action_;
 }
 
 void IlpoMethod::observe_online(const OnlineTransition& t) {
@@ -209,7 +219,12 @@ void IlpoMethod::observe_online(const OnlineTransition& t) {
   const int64_t z = closest_latents(*model_, s, s2, options_.label_distance).item<int64_t>();
   {
     torch::NoGradGuard no_grad;
-    learner_->add(model_->to_model_states(s), z, t.action);
+    // Without act_online before (a caller feeding its own transitions), the row weighs 1.
+    const double weight = options_.remap_importance_weights && t.action == last_action_
+                              ? 1.0 / last_action_probability_
+                              : 1.0;
+    learner_->add(model_->to_model_states(s), z, t.action, weight);
+    last_action_ = -1;
   }
   if (const auto loss = learner_->update()) {
     recent_losses_.push_back(*loss);

@@ -91,6 +91,10 @@ class IlpoMethod : public Method {
   nets::ActionRemap remap_{nullptr};
   std::unique_ptr<RemapLearner> learner_;
   envs::Rng explore_rng_;
+  /// P(the last act_online's action | its state) under the ε-greedy policy, and that action:
+  /// observe_online's row weight with remap_importance_weights.
+  double last_action_probability_ = 1.0;
+  int last_action_ = -1;
   Step1EpochCallback epoch_callback_;
   std::vector<Step1EpochStats> step1_history_;
   Step1Summary step1_summary_;

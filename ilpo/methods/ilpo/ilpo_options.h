@@ -64,6 +64,12 @@ struct IlpoOptions {
   int64_t step2_batch_size = 32;  ///< also the buffer size at which updates start
   common::AdamConfig step2_adam{2e-3, 0.9, 0.999, 1e-8};
   double epsilon = 0.2;  ///< probability of a uniformly random action in act_online
+  /// Weight each remap row by 1 / P(a_t | s_t) under the ε-greedy policy that chose it, so that
+  /// π_ξ(a | z, s) estimates which action produces z from s as if actions were drawn uniformly.
+  /// Without it a state the greedy policy is stuck in fills the buffer with one repeated action,
+  /// and the remap learns that action even for latents it never produces there (CoinRun's
+  /// spawn: README, Figure 5).
+  bool remap_importance_weights = false;
   LabelDistance label_distance = LabelDistance::Auto;
 
   // --- runtime

@@ -1,5 +1,8 @@
 #include "ilpo/methods/ilpo/remap_learner.h"
 
+#include <cmath>
+#include <stdexcept>
+
 #include <torch/torch.h>
 
 #include "envs/input_error.h"
@@ -16,7 +19,10 @@ RemapLearner::RemapLearner(nets::ActionRemap remap, RemapLearnerOptions options)
   for (int64_t d : state_shape_) row_size_ *= d;
 }
 
-void RemapLearner::add(const torch::Tensor& model_state, int64_t latent, int64_t action) {
+void RemapLearner::add(const torch::Tensor& model_state, int64_t latent, int64_t action,
+                       double weight) {
+  if (!(weight > 0.0) || !std::isfinite(weight))
+    throw std::invalid_argument("RemapLearner::add: weight must be positive and finite");
   if (model_state.numel() != row_size_)
     throw std::invalid_argument("RemapLearner::add: state has " +
                                 std::to_string(model_state.numel()) + " elements, expected " +
@@ -27,6 +33,8 @@ void RemapLearner::add(const torch::Tensor& model_state, int64_t latent, int64_t
   order_.push_back(size());
   latents_.push_back(latent);
   actions_.push_back(action);
+  weights_.push_back(static_cast<float>(weight));
+  weighted_ = weighted_ || weight != 1.0;
 }
 
 std::optional<double> RemapLearner::update() {
@@ -51,7 +59,17 @@ std::optional<double> RemapLearner::update() {
   const torch::Tensor a =
       torch::from_blob(actions_.data(), {n}, torch::kInt64).index_select(0, rows).to(device);
   remap_->train();
-  const torch::Tensor loss = torch::cross_entropy_loss(remap_->forward(s, z), a);
+  const torch::Tensor logits = remap_->forward(s, z);
+  torch::Tensor loss;
+  if (weighted_) {
+    const torch::Tensor w =
+        torch::from_blob(weights_.data(), {n}, torch::kFloat32).index_select(0, rows).to(device);
+    const torch::Tensor per_row = torch::cross_entropy_loss(
+        logits, a, /*weight=*/{}, at::Reduction::None, /*ignore_index=*/-100);
+    loss = (per_row * w).sum() / w.sum();
+  } else {
+    loss = torch::cross_entropy_loss(logits, a);  // the plain mean, bit for bit as before
+  }
   optimizer_->zero_grad();
   loss.backward();
   optimizer_->step();

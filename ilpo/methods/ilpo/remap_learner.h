@@ -29,12 +29,13 @@ class RemapLearner {
   RemapLearner(nets::ActionRemap remap, RemapLearnerOptions options);
 
   /// Appends one row: a model-coordinate state (any shape with the network's observation size;
-  /// any device), its latent label and the action that was taken.
-  void add(const torch::Tensor& model_state, int64_t latent, int64_t action);
+  /// any device), its latent label, the action that was taken, and the row's weight in the loss
+  /// (positive; see IlpoOptions::remap_importance_weights).
+  void add(const torch::Tensor& model_state, int64_t latent, int64_t action, double weight = 1.0);
 
   /// One Adam step on the cross-entropy of π_ξ(a | z, s) over `batch_size` rows drawn uniformly
-  /// without replacement from the buffer. Returns the batch loss, or nothing (no step) while the
-  /// buffer holds fewer rows than a batch.
+  /// without replacement from the buffer, averaged with the rows' weights. Returns the batch
+  /// loss, or nothing (no step) while the buffer holds fewer rows than a batch.
   std::optional<double> update();
 
   int64_t size() const { return static_cast<int64_t>(latents_.size()); }
@@ -52,9 +53,10 @@ class RemapLearner {
   envs::Rng rng_;
   int64_t row_size_ = 0;
   std::vector<int64_t> state_shape_;
-  std::vector<float> states_;
+  std::vector<float> states_, weights_;
   std::vector<int64_t> latents_, actions_, order_, batch_rows_;
   int64_t updates_ = 0;
+  bool weighted_ = false;  ///< some row's weight is not 1
 };
 
 }  // namespace ilpo::methods
