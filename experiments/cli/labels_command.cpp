@@ -17,6 +17,7 @@
 #include "ilpo/checkpoint/ilpo_checkpoint.h"
 #include "ilpo/common/device.h"
 #include "ilpo/common/observation_tensor.h"
+#include "ilpo/methods/ilpo/checkpoint_policy.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
 #include "ilpo/methods/ilpo/latent_labeling.h"
 
@@ -32,7 +33,8 @@ struct LabelsArgs {
   uint64_t seed = 0;
   std::string distance = "auto";
   std::string device = "cpu";
-  bool distances = false;  // also print each outcome's distance to every latent's prediction
+  bool distances = false;    // also print each outcome's distance to every latent's prediction
+  bool remap_table = false;  // also print π_ξ(a | z, s) in full and the greedy action's scores
 };
 
 std::vector<int> parse_walk(const std::string& text, int num_actions) {
@@ -117,6 +119,22 @@ void run_labels(const LabelsArgs& args) {
       }
     }
     std::printf("\n");
+    if (step2 && args.remap_table) {
+      const torch::Tensor probs =
+          torch::softmax(step2->remap->all_latent_logits(step2->model->to_model_states(s))[0], 1)
+              .cpu();
+      for (int64_t z = 0; z < probs.size(0); ++z) {
+        std::printf("    remap z%lld -> a0..:", static_cast<long long>(z));
+        for (int64_t a = 0; a < probs.size(1); ++a)
+          std::printf(" %.2f", probs[z][a].item<double>());
+        std::printf("\n");
+      }
+      const torch::Tensor scores =
+          methods::ilpo_action_scores(*step2->model, *step2->remap, s, step2->acting)[0].cpu();
+      std::printf("    greedy scores (%s):", methods::to_string(step2->acting));
+      for (int64_t a = 0; a < scores.size(0); ++a) std::printf(" %.3g", scores[a].item<double>());
+      std::printf("\n");
+    }
     if (args.distances)
       for (int a = 0; a < spec.num_actions; ++a) {
         std::printf("    a%d distance to z0..:", a);
@@ -155,6 +173,9 @@ void add_labels_command(CLI::App& app) {
   cmd->add_option("--device", args->device, "cpu or cuda");
   cmd->add_flag("--distances", args->distances,
                 "also print each outcome's squared distance to every latent's prediction");
+  cmd->add_flag("--remap-table", args->remap_table,
+                "with step 2's checkpoint: also print pi_xi(a|z,s) for every latent and action, "
+                "and the scores the greedy action is the argmax of");
   cmd->callback([args] { run_labels(*args); });
 }
 

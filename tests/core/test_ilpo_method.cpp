@@ -108,6 +108,8 @@ TEST_CASE("IlpoMethod labels, stores and learns from online transitions", "[ilpo
   const double agreement = test::metric(before, "step1_val_label_agreement");
   CHECK(agreement >= 0.5);  // best map of 2 latents to 2 actions is never below half
   CHECK(agreement <= 1.0);
+  // Sending every latent to the most common action is one of the maps agreement maximises over.
+  CHECK(agreement >= test::metric(before, "step1_val_label_chance"));
 
   envs::Observation obs = env->reset(7);
   envs::StepResult result;

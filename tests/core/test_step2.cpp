@@ -86,6 +86,7 @@ TEST_CASE("label agreement uses the best latent-to-action map", "[ilpo][step2]")
   const auto r = methods::label_agreement(z, a, 3, 3);
   CHECK(r.rows == 6);
   CHECK(r.agreement == Approx(5.0 / 6.0));
+  CHECK(r.chance == Approx(3.0 / 6.0));  // action 2 in 3 of the 6 rows
   CHECK(r.latent_to_action == std::vector<int64_t>{2, 0, -1});
   CHECK(r.counts[0 * 3 + 2] == 3);
   CHECK(methods::label_agreement(torch::empty({0}, torch::kInt64), torch::empty({0}, torch::kInt64),

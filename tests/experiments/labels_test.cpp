@@ -1,11 +1,24 @@
 // `ilpo labels`: step 2's latent label for every action at the states of a walk, from a real
 // CartPole-v1 run's step-1 checkpoint; bad input exits 2.
+#include <cmath>
 #include <sstream>
 #include <vector>
 
 #include <catch2/catch.hpp>
 
 #include "cli_support.h"
+
+namespace {
+
+// The numbers printed after a line's first ':'.
+std::vector<double> numbers_after_colon(const std::string& line) {
+  std::stringstream values(line.substr(line.find(':') + 1));
+  std::vector<double> numbers;
+  for (double v; values >> v;) numbers.push_back(v);
+  return numbers;
+}
+
+}  // namespace
 
 TEST_CASE("ilpo labels labels each action's outcome along a walk", "[cli][labels]") {
   TempDir dir("labels");
@@ -48,14 +61,34 @@ TEST_CASE("ilpo labels labels each action's outcome along a walk", "[cli][labels
   REQUIRE(labelled.size() == 2);
   REQUIRE(rows.size() == 4);  // 2 states x 2 actions
   for (size_t i = 0; i < rows.size(); ++i) {
-    std::stringstream values(rows[i].substr(rows[i].find(':') + 1));
-    std::vector<double> distances;
-    for (double v; values >> v;) distances.push_back(v);
+    const std::vector<double> distances = numbers_after_colon(rows[i]);
     REQUIRE(distances.size() == 2);  // |Z| = CartPole's 2 actions
     const size_t closest = distances[0] <= distances[1] ? 0 : 1;
     const std::string label = "a" + std::to_string(i % 2) + "->z" + std::to_string(closest);
     CHECK_THAT(labelled[i / 2], Catch::Contains(label));
   }
+
+  // --remap-table: π_ξ(a | z, s) in full, one distribution per latent whose likeliest action is
+  // the one the summary line names, and the scores the greedy action is the argmax of.
+  const CommandResult t =
+      run_ilpo("labels " + out + "/seed_0 --env CartPole-v1 --remap-table --seed 3");
+  INFO(t.output);
+  REQUIRE(t.status == 0);
+  const auto summary = lines_starting_with(t.output, "step ");
+  const auto table = lines_starting_with(t.output, "    remap z");
+  REQUIRE(summary.size() == 1);
+  REQUIRE(table.size() == 2);  // |Z| = 2
+  for (size_t z = 0; z < table.size(); ++z) {
+    const std::vector<double> p = numbers_after_colon(table[z]);
+    REQUIRE(p.size() == 2);
+    CHECK(p[0] + p[1] == Approx(1.0).margin(0.011));  // printed to two decimals
+    const std::string likeliest = p[0] >= p[1] ? "0" : "1";
+    if (std::abs(p[0] - p[1]) > 0.011)
+      CHECK_THAT(summary[0], Catch::Contains(" z" + std::to_string(z) + "->a" + likeliest));
+  }
+  const auto scores = lines_starting_with(t.output, "    greedy scores (argmax_latent):");
+  REQUIRE(scores.size() == 1);
+  CHECK(lines_starting_with(r.output, "    remap z").empty());  // only when asked
 
   // Bad input: one line naming what was wrong, exit 2.
   const CommandResult bad_action =

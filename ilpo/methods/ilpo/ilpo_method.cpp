@@ -169,9 +169,12 @@ void IlpoMethod::compute_offline_diagnostics() {
       torch::bincount(torch::cat(chosen), {}, latents_).max().to(torch::kFloat64) /
       static_cast<double>(val.size());
   val_policy_top_share_ = share.item<double>();
-  if (val.actions.defined() && val.actions.numel() == val.size())
-    val_label_agreement_ =
-        label_agreement(torch::cat(labels), val.actions, latents_, spec_.num_actions).agreement;
+  if (val.actions.defined() && val.actions.numel() == val.size()) {
+    const LabelAgreement a =
+        label_agreement(torch::cat(labels), val.actions, latents_, spec_.num_actions);
+    val_label_agreement_ = a.agreement;
+    val_label_chance_ = a.chance;
+  }
 }
 
 void IlpoMethod::require_trained(const char* what) const {
@@ -249,6 +252,7 @@ std::vector<Metric> IlpoMethod::metrics() const {
   m.push_back({"step1_val_l_min", step1_summary_.val_l_min});
   const double nan = std::nan("");
   m.push_back({"step1_val_label_agreement", val_label_agreement_.value_or(nan)});
+  m.push_back({"step1_val_label_chance", val_label_chance_.value_or(nan)});
   m.push_back({"step1_val_policy_top_share", val_policy_top_share_.value_or(nan)});
   const int64_t rows = learner_ ? learner_->size() : 0;
   m.push_back({"step2_buffer", static_cast<double>(rows)});

@@ -61,6 +61,14 @@ LabelAgreement label_agreement(const torch::Tensor& latents, const torch::Tensor
     agree += best_count;
   }
   result.agreement = static_cast<double>(agree) / static_cast<double>(result.rows);
+  int64_t most_common = 0;
+  for (int64_t act = 0; act < num_actions; ++act) {
+    int64_t total = 0;
+    for (int64_t l = 0; l < num_latents; ++l)
+      total += result.counts[static_cast<size_t>(l * num_actions + act)];
+    most_common = std::max(most_common, total);
+  }
+  result.chance = static_cast<double>(most_common) / static_cast<double>(result.rows);
   return result;
 }
 

@@ -29,7 +29,10 @@ torch::Tensor closest_latents(nets::LatentModelImpl& model, const torch::Tensor&
 /// latent sent to the action it co-occurs with most often). Diagnostic only: ILPO never trains
 /// on it.
 struct LabelAgreement {
-  double agreement = 0.0;                 ///< fraction of rows whose mapped label equals the action
+  double agreement = 0.0;  ///< fraction of rows whose mapped label equals the action
+  /// The agreement labels carrying no information would get (one latent for every row): the
+  /// most common action's share. Agreement is only as good as its margin over this.
+  double chance = 0.0;
   std::vector<int64_t> latent_to_action;  ///< the map; -1 for latents that never occur
   std::vector<int64_t> counts;            ///< latents x actions co-occurrence counts, row-major
   int64_t rows = 0;
