@@ -77,6 +77,9 @@ void run_labels(const LabelsArgs& args) {
       std::filesystem::path(args.checkpoint) / methods::IlpoMethod::kStep2CheckpointFile;
   if (std::filesystem::is_directory(args.checkpoint) && std::filesystem::exists(step2_file))
     step2 = checkpoint::load_step2(step2_file.string(), device);
+  if (args.remap_table && !step2)
+    throw InputError("--remap-table: " + args.checkpoint + " is not a run's seed directory with " +
+                     methods::IlpoMethod::kStep2CheckpointFile);
   torch::NoGradGuard no_grad;
   model.eval();
   const auto tensor = [&](const envs::Observation& o) {
@@ -105,10 +108,11 @@ void run_labels(const LabelsArgs& args) {
       std::printf(" a%d->z%lld (%.1f)", a, static_cast<long long>(d.argmin().item<int64_t>()),
                   (s2 - s).abs().sum().item<double>());
     }
+    torch::Tensor probs;  // π_ξ(a | z, s): |Z| x |A|
     if (step2) {
-      // π_ξ(a|z, s) for every z: its most likely action and that action's probability.
+      // For every z: its most likely action and that action's probability.
       const int64_t latents = step2->model->num_latents();
-      const torch::Tensor probs =
+      probs =
           torch::softmax(step2->remap->all_latent_logits(step2->model->to_model_states(s))[0], 1)
               .cpu();
       std::printf("  | remap:");
@@ -119,10 +123,7 @@ void run_labels(const LabelsArgs& args) {
       }
     }
     std::printf("\n");
-    if (step2 && args.remap_table) {
-      const torch::Tensor probs =
-          torch::softmax(step2->remap->all_latent_logits(step2->model->to_model_states(s))[0], 1)
-              .cpu();
+    if (args.remap_table) {
       for (int64_t z = 0; z < probs.size(0); ++z) {
         std::printf("    remap z%lld -> a0..:", static_cast<long long>(z));
         for (int64_t a = 0; a < probs.size(1); ++a)

@@ -89,6 +89,11 @@ TEST_CASE("ilpo labels labels each action's outcome along a walk", "[cli][labels
   const auto scores = lines_starting_with(t.output, "    greedy scores (argmax_latent):");
   REQUIRE(scores.size() == 1);
   CHECK(lines_starting_with(r.output, "    remap z").empty());  // only when asked
+  const CommandResult no_remap =
+      run_ilpo("labels " + out + "/seed_0/ilpo_step1.pt --env CartPole-v1 --remap-table");
+  CHECK(no_remap.status == 2);
+  CHECK_THAT(no_remap.output,
+             Catch::Contains("--remap-table: ") && Catch::Contains("ilpo_step2.pt"));
 
   // Bad input: one line naming what was wrong, exit 2.
   const CommandResult bad_action =
