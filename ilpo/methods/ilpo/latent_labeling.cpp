@@ -1,5 +1,7 @@
 #include "ilpo/methods/ilpo/latent_labeling.h"
 
+#include <algorithm>
+
 #include <torch/torch.h>
 
 namespace ilpo::methods {
