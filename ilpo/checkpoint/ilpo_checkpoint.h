@@ -42,8 +42,7 @@ Step1Checkpoint load_step1(const std::string& path, const c10::Device& device = 
 
 void save_step2(const std::string& path, const nets::LatentModel& model,
                 const methods::Step1Summary& summary, const nets::ActionRemap& remap,
-                int64_t remap_updates,
-                methods::LatentActing acting = methods::LatentActing::ArgmaxLatent);
+                int64_t remap_updates, methods::LatentActing acting);
 Step2Checkpoint load_step2(const std::string& path, const c10::Device& device = c10::Device("cpu"));
 
 }  // namespace ilpo::checkpoint
