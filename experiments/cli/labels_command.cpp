@@ -3,8 +3,10 @@
 // When several actions share a latent at a state, step 2 cannot learn which of them the latent
 // means there; this is how the CoinRun spawn problem was found (README, Figure 5). Given a run's
 // seed directory with step 2's checkpoint, it also prints the remap's action for each latent.
+// `--oracle` instead plays an episode with a remap that knows every outcome: step 1's ceiling.
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -35,6 +37,8 @@ struct LabelsArgs {
   std::string device = "cpu";
   bool distances = false;    // also print each outcome's distance to every latent's prediction
   bool remap_table = false;  // also print π_ξ(a | z, s) in full and the greedy action's scores
+  std::string oracle;        // "expected" or "likeliest": play one episode as a remap that knows
+                             // every action's outcome would
 };
 
 std::vector<int> parse_walk(const std::string& text, int num_actions) {
@@ -55,6 +59,49 @@ std::vector<int> parse_walk(const std::string& text, int num_actions) {
     actions.push_back(a);
   }
   return actions;
+}
+
+// Step 1's ceiling: one episode acted as a remap would that knew every action's outcome at every
+// state, as step 2 would learn from unlimited interactions. At each state it tries every action
+// on a clone and measures d(a, z), the label distance from a's outcome to latent z's prediction.
+// `expected` takes argmin_a Σ_z π(z|s) log(1 + d(a, z)); `likeliest` takes argmin_a d(a, z*) for
+// z* = argmax π(z|s). (Hard labels would tie: a jump up and a jump to the right get the same
+// latent, and in the air every action does.) If this policy fails, no step 2 can succeed with
+// these step-1 models; if it succeeds, step 2 is what falls short.
+void play_oracle(nets::LatentModelImpl& model, envs::Env& env, uint64_t seed,
+                 methods::LabelDistance distance, bool expected, const torch::Device& device) {
+  const envs::EnvSpec& spec = env.spec();
+  const auto tensor = [&](const envs::Observation& o) {
+    return common::observation_tensor(o, 1, spec.observation_space, device);
+  };
+  envs::Observation observation = env.reset(seed);
+  double total = 0.0;
+  std::string actions;
+  for (int t = 0;; ++t) {
+    const torch::Tensor s = tensor(observation);
+    const torch::Tensor pz = torch::softmax(model.policy_logits(model.to_model_states(s)), 1)[0];
+    const int64_t likeliest = pz.argmax().item<int64_t>();
+    int best = 0;
+    double best_cost = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < spec.num_actions; ++a) {
+      const std::unique_ptr<envs::Env> branch = env.clone();
+      const torch::Tensor s2 = tensor(branch->step(a).observation);
+      const torch::Tensor d = methods::latent_distances(model, s, s2, distance)[0];
+      const double cost =
+          expected ? (pz * torch::log1p(d)).sum().item<double>() : d[likeliest].item<double>();
+      if (cost < best_cost) best_cost = cost, best = a;
+    }
+    const envs::StepResult r = env.step(best);
+    total += r.reward;
+    actions += (t ? "," : "") + std::to_string(best);
+    if (r.terminated || r.truncated) {
+      std::printf("oracle (%s): return %g after %d steps (%s)\nactions: %s\n",
+                  expected ? "expected" : "likeliest", total, t + 1,
+                  r.terminated ? "terminated" : "truncated", actions.c_str());
+      return;
+    }
+    observation = r.observation;
+  }
 }
 
 void run_labels(const LabelsArgs& args) {
@@ -82,6 +129,11 @@ void run_labels(const LabelsArgs& args) {
                      methods::IlpoMethod::kStep2CheckpointFile);
   torch::NoGradGuard no_grad;
   model.eval();
+  if (!args.oracle.empty()) {
+    if (!walk.empty()) throw InputError("--oracle plays its own episode: drop --walk");
+    play_oracle(model, *env, args.seed, distance, args.oracle == "expected", device);
+    return;
+  }
   const auto tensor = [&](const envs::Observation& o) {
     return common::observation_tensor(o, 1, spec.observation_space, device);
   };
@@ -177,6 +229,11 @@ void add_labels_command(CLI::App& app) {
   cmd->add_flag("--remap-table", args->remap_table,
                 "with step 2's checkpoint: also print pi_xi(a|z,s) for every latent and action, "
                 "and the scores the greedy action is the argmax of");
+  cmd->add_option("--oracle", args->oracle,
+                  "play one episode as a remap that knew every action's outcome would, and print "
+                  "its return (step 1's ceiling): expected (argmin_a sum_z pi(z|s) log(1 + d)) "
+                  "or likeliest (argmin_a d to argmax pi(z|s)'s prediction)")
+      ->check(CLI::IsMember({"expected", "likeliest"}));
   cmd->callback([args] { run_labels(*args); });
 }
 

@@ -1,5 +1,6 @@
 // `ilpo labels`: step 2's latent label for every action at the states of a walk, from a real
 // CartPole-v1 run's step-1 checkpoint; bad input exits 2.
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -94,6 +95,31 @@ TEST_CASE("ilpo labels labels each action's outcome along a walk", "[cli][labels
   CHECK(no_remap.status == 2);
   CHECK_THAT(no_remap.output,
              Catch::Contains("--remap-table: ") && Catch::Contains("ilpo_step2.pt"));
+
+  // --oracle: one episode acted from every action's true outcome; CartPole pays 1 per step, so
+  // the return is the episode's length, and the action list has one entry per step.
+  for (const std::string rule : {"expected", "likeliest"}) {
+    const CommandResult o =
+        run_ilpo("labels " + out + "/seed_0/ilpo_step1.pt --env CartPole-v1 --oracle " + rule);
+    INFO(o.output);
+    REQUIRE(o.status == 0);
+    const auto result = lines_starting_with(o.output, "oracle (" + rule + "): return ");
+    REQUIRE(result.size() == 1);
+    std::stringstream in(result[0].substr(result[0].find("return ") + 7));
+    double total = 0;
+    int steps = 0;
+    std::string after;
+    in >> total >> after >> steps;
+    CHECK(steps >= 1);
+    CHECK(total == steps);
+    const auto actions = lines_starting_with(o.output, "actions: ");
+    REQUIRE(actions.size() == 1);
+    CHECK(std::count(actions[0].begin(), actions[0].end(), ',') == steps - 1);
+  }
+  const CommandResult oracle_walk =
+      run_ilpo("labels " + out + "/seed_0 --env CartPole-v1 --oracle expected --walk 1");
+  CHECK(oracle_walk.status == 2);
+  CHECK_THAT(oracle_walk.output, Catch::Contains("drop --walk"));
 
   // Bad input: one line naming what was wrong, exit 2.
   const CommandResult bad_action =
