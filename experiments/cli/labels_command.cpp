@@ -6,9 +6,9 @@
 // `--oracle` instead plays an episode with a remap that knows every outcome: step 1's ceiling.
 #include <cstdio>
 #include <filesystem>
-#include <limits>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include <torch/torch.h>
 
@@ -61,6 +61,24 @@ std::vector<int> parse_walk(const std::string& text, int num_actions) {
   return actions;
 }
 
+// Every action's outcome from the env's current state `s` (1 x ..., from `tensor`), each action
+// stepped on a clone. Returns the next states |A| x ... and their label distances to every
+// latent's prediction, |A| x |Z|. (Labelling the |A| outcomes as one batch measured no faster on
+// this CPU.)
+template <typename ToTensor>
+std::pair<torch::Tensor, torch::Tensor> every_action_outcome(nets::LatentModelImpl& model,
+                                                             const envs::Env& env,
+                                                             const torch::Tensor& s,
+                                                             methods::LabelDistance distance,
+                                                             const ToTensor& tensor) {
+  std::vector<torch::Tensor> next, distances;
+  for (int a = 0; a < env.spec().num_actions; ++a) {
+    next.push_back(tensor(env.clone()->step(a).observation));
+    distances.push_back(methods::latent_distances(model, s, next.back(), distance));
+  }
+  return {torch::cat(next), torch::cat(distances)};
+}
+
 // Step 1's ceiling: one episode acted as a remap would that knew every action's outcome at every
 // state, as step 2 would learn from unlimited interactions. At each state it tries every action
 // on a clone and measures d(a, z), the label distance from a's outcome to latent z's prediction.
@@ -81,16 +99,10 @@ void play_oracle(nets::LatentModelImpl& model, envs::Env& env, uint64_t seed,
     const torch::Tensor s = tensor(observation);
     const torch::Tensor pz = torch::softmax(model.policy_logits(model.to_model_states(s)), 1)[0];
     const int64_t likeliest = pz.argmax().item<int64_t>();
-    int best = 0;
-    double best_cost = std::numeric_limits<double>::infinity();
-    for (int a = 0; a < spec.num_actions; ++a) {
-      const std::unique_ptr<envs::Env> branch = env.clone();
-      const torch::Tensor s2 = tensor(branch->step(a).observation);
-      const torch::Tensor d = methods::latent_distances(model, s, s2, distance)[0];
-      const double cost =
-          expected ? (pz * torch::log1p(d)).sum().item<double>() : d[likeliest].item<double>();
-      if (cost < best_cost) best_cost = cost, best = a;
-    }
+    const torch::Tensor d = every_action_outcome(model, env, s, distance, tensor).second;
+    // Each action's cost: |A|.
+    const torch::Tensor cost = expected ? torch::log1p(d).mv(pz) : d.select(1, likeliest);
+    const int best = static_cast<int>(cost.argmin().item<int64_t>());
     const envs::StepResult r = env.step(best);
     total += r.reward;
     actions += (t ? "," : "") + std::to_string(best);
@@ -150,16 +162,14 @@ void run_labels(const LabelsArgs& args) {
     std::printf("step %zu  pi(z|s):", t);
     for (int64_t z = 0; z < pz.size(0); ++z) std::printf(" %.2f", pz[z].item<double>());
     std::printf("  | labels:");
-    std::vector<torch::Tensor> distance_rows;
-    for (int a = 0; a < spec.num_actions; ++a) {
-      const std::unique_ptr<envs::Env> branch = env->clone();
-      const envs::StepResult r = branch->step(a);
-      const torch::Tensor s2 = tensor(r.observation);
-      const torch::Tensor d = methods::latent_distances(model, s, s2, distance)[0].cpu();
-      distance_rows.push_back(d);
-      std::printf(" a%d->z%lld (%.1f)", a, static_cast<long long>(d.argmin().item<int64_t>()),
-                  (s2 - s).abs().sum().item<double>());
-    }
+    const auto [next_states, distances_on_device] =
+        every_action_outcome(model, *env, s, distance, tensor);
+    const torch::Tensor distances = distances_on_device.cpu();
+    const torch::Tensor change = (next_states - s).abs().flatten(1).sum(1).cpu();
+    for (int a = 0; a < spec.num_actions; ++a)
+      std::printf(" a%d->z%lld (%.1f)", a,
+                  static_cast<long long>(distances[a].argmin().item<int64_t>()),
+                  change[a].item<double>());
     torch::Tensor probs;  // π_ξ(a | z, s): |Z| x |A|
     if (step2) {
       // For every z: its most likely action and that action's probability.
@@ -191,7 +201,7 @@ void run_labels(const LabelsArgs& args) {
     if (args.distances)
       for (int a = 0; a < spec.num_actions; ++a) {
         std::printf("    a%d distance to z0..:", a);
-        const torch::Tensor& d = distance_rows[static_cast<size_t>(a)];
+        const torch::Tensor d = distances[a];
         for (int64_t z = 0; z < d.size(0); ++z) std::printf(" %.4g", d[z].item<double>());
         std::printf("\n");
       }
