@@ -220,17 +220,21 @@ TEST_CASE("decode gives forward's deltas for chosen latents", "[conv]") {
 TEST_CASE("step 1's winners-only pass has the losses and gradients of the full one", "[conv]") {
   torch::manual_seed(5);
   nets::LatentModel model(conv_model(64, 3));
-  const torch::Tensor s = torch::rand({4, 3, 64, 64});
-  const torch::Tensor delta = (torch::rand({4, 3, 64, 64}) - s) * 0.5;
+  // In double precision: π's gradient is a difference of dot products over 12,288 pixels that
+  // nearly cancel at initialisation, so in float32 the two passes' summation orders alone move
+  // it by up to 12% (measured on an AVX-512 machine). Double checks the algebra, not rounding.
+  model->to(torch::kFloat64);
+  const torch::Tensor s = torch::rand({4, 3, 64, 64}, torch::kFloat64);
+  const torch::Tensor delta = (torch::rand({4, 3, 64, 64}, torch::kFloat64) - s) * 0.5;
   const methods::Step1Losses full = methods::step1_losses(*model, s, delta);
   const methods::Step1Losses winners = methods::step1_losses_winners_only(*model, s, delta);
-  CHECK(winners.l_min.item<double>() == Approx(full.l_min.item<double>()).epsilon(1e-5));
-  CHECK(winners.l_exp.item<double>() == Approx(full.l_exp.item<double>()).epsilon(1e-5));
+  CHECK(winners.l_min.item<double>() == Approx(full.l_min.item<double>()).epsilon(1e-12));
+  CHECK(winners.l_exp.item<double>() == Approx(full.l_exp.item<double>()).epsilon(1e-12));
   const auto full_grads = test::gradients_by_name(model, full.l_min + full.l_exp);
   const auto winner_grads = test::gradients_by_name(model, winners.l_min + winners.l_exp);
   for (const auto& [name, g] : full_grads) {
     INFO(name);
     CHECK((winner_grads.at(name) - g).abs().max().item<double>() <=
-          1e-6 + 1e-4 * g.abs().max().item<double>());
+          1e-12 + 1e-9 * g.abs().max().item<double>());
   }
 }
