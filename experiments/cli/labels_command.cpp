@@ -61,19 +61,23 @@ std::vector<int> parse_walk(const std::string& text, int num_actions) {
   return actions;
 }
 
-// Every action's outcome from the env's current state `s` (1 x ..., from `tensor`), each action
+// One observation as a network input row, 1 x ..., on `device`.
+torch::Tensor observation_row(const envs::Env& env, const envs::Observation& o,
+                              const torch::Device& device) {
+  return common::observation_tensor(o, 1, env.spec().observation_space, device);
+}
+
+// Every action's outcome from the env's current state `s` (its observation_row), each action
 // stepped on a clone. Returns the next states |A| x ... and their label distances to every
 // latent's prediction, |A| x |Z|. (Labelling the |A| outcomes as one batch measured no faster on
 // this CPU.)
-template <typename ToTensor>
 std::pair<torch::Tensor, torch::Tensor> every_action_outcome(nets::LatentModelImpl& model,
                                                              const envs::Env& env,
                                                              const torch::Tensor& s,
-                                                             methods::LabelDistance distance,
-                                                             const ToTensor& tensor) {
+                                                             methods::LabelDistance distance) {
   std::vector<torch::Tensor> next, distances;
   for (int a = 0; a < env.spec().num_actions; ++a) {
-    next.push_back(tensor(env.clone()->step(a).observation));
+    next.push_back(observation_row(env, env.clone()->step(a).observation, s.device()));
     distances.push_back(methods::latent_distances(model, s, next.back(), distance));
   }
   return {torch::cat(next), torch::cat(distances)};
@@ -88,18 +92,14 @@ std::pair<torch::Tensor, torch::Tensor> every_action_outcome(nets::LatentModelIm
 // these step-1 models; if it succeeds, step 2 is what falls short.
 void play_oracle(nets::LatentModelImpl& model, envs::Env& env, uint64_t seed,
                  methods::LabelDistance distance, bool expected, const torch::Device& device) {
-  const envs::EnvSpec& spec = env.spec();
-  const auto tensor = [&](const envs::Observation& o) {
-    return common::observation_tensor(o, 1, spec.observation_space, device);
-  };
   envs::Observation observation = env.reset(seed);
   double total = 0.0;
   std::string actions;
   for (int t = 0;; ++t) {
-    const torch::Tensor s = tensor(observation);
+    const torch::Tensor s = observation_row(env, observation, device);
     const torch::Tensor pz = torch::softmax(model.policy_logits(model.to_model_states(s)), 1)[0];
     const int64_t likeliest = pz.argmax().item<int64_t>();
-    const torch::Tensor d = every_action_outcome(model, env, s, distance, tensor).second;
+    const torch::Tensor d = every_action_outcome(model, env, s, distance).second;
     // Each action's cost: |A|.
     const torch::Tensor cost = expected ? torch::log1p(d).mv(pz) : d.select(1, likeliest);
     const int best = static_cast<int>(cost.argmin().item<int64_t>());
@@ -146,9 +146,6 @@ void run_labels(const LabelsArgs& args) {
     play_oracle(model, *env, args.seed, distance, args.oracle == "expected", device);
     return;
   }
-  const auto tensor = [&](const envs::Observation& o) {
-    return common::observation_tensor(o, 1, spec.observation_space, device);
-  };
   std::printf(
       "%s on %s (reset seed %llu): per state, pi(z|s), then for each action the latent "
       "its outcome is labelled with (%s distance) and sum |s' - s|\n",
@@ -157,13 +154,12 @@ void run_labels(const LabelsArgs& args) {
           methods::resolve_label_distance(distance, model.options().kind == nets::NetKind::Conv)));
   envs::Observation observation = env->reset(args.seed);
   for (size_t t = 0; t <= walk.size(); ++t) {
-    const torch::Tensor s = tensor(observation);
+    const torch::Tensor s = observation_row(*env, observation, device);
     const torch::Tensor pz = torch::softmax(model.policy_logits(model.to_model_states(s)), 1)[0];
     std::printf("step %zu  pi(z|s):", t);
     for (int64_t z = 0; z < pz.size(0); ++z) std::printf(" %.2f", pz[z].item<double>());
     std::printf("  | labels:");
-    const auto [next_states, distances_on_device] =
-        every_action_outcome(model, *env, s, distance, tensor);
+    const auto [next_states, distances_on_device] = every_action_outcome(model, *env, s, distance);
     const torch::Tensor distances = distances_on_device.cpu();
     const torch::Tensor change = (next_states - s).abs().flatten(1).sum(1).cpu();
     for (int a = 0; a < spec.num_actions; ++a)
