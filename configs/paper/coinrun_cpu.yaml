@@ -11,7 +11,14 @@ env:
   params: {distribution_mode: easy, start_level: 0, num_levels: 1, resolution: 64}
 demos:
   generate: {expert: planner, steps: 2000, noise: 0.25, seed: 0}
-schedule: {interactions: 1000, eval_every: 100, eval_episodes: 1}
+schedule:
+  interactions: 1000
+  eval_every: 100
+  eval_episodes: 1
+  # Training episodes (ILPO's and BCO's alike) end after 50 steps instead of the level's 1,000, so
+  # that an agent stuck at the spawn comes back to its start 20 times in 1,000 interactions, not
+  # once. The planner needs 22 steps; evaluation keeps the 1,000-step limit.
+  train_episode_steps: 50
 ilpo:
   net: conv
   latent_actions: 5
@@ -21,6 +28,12 @@ ilpo:
   # Act by the mixture Σ_z π(z|s) π_ξ(a|z,s), not by the likeliest latent alone: from the same
   # step-1 models it raised the 5-seed mean from 4 to 6 at 7 of 11 evaluations (README).
   act: marginal
+  # Step 2 acts through a memory of how well each tried action's outcome fitted the latent policy
+  # at the states it has been in, and tries untried actions where none fitted: with it all 5 seeds
+  # reach the coin by 500 interactions, without it 2 or 3 never do (README). The memory does the
+  # exploring, so ε is 0.05 instead of 0.2.
+  outcome_memory: true
+  epsilon: 0.05
 bc:
   normalize: false  # images are already scaled to [0, 1]
 bco:

@@ -101,7 +101,8 @@ void play_oracle(nets::LatentModelImpl& model, envs::Env& env, uint64_t seed,
     const int64_t likeliest = pz.argmax().item<int64_t>();
     const torch::Tensor d = every_action_outcome(model, env, s, distance).second;
     // Each action's cost: |A|.
-    const torch::Tensor cost = expected ? torch::log1p(d).mv(pz) : d.select(1, likeliest);
+    const torch::Tensor cost =
+        expected ? methods::latent_policy_fit(d, pz) : d.select(1, likeliest);
     const int best = static_cast<int>(cost.argmin().item<int64_t>());
     const envs::StepResult r = env.step(best);
     total += r.reward;

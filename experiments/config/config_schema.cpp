@@ -77,6 +77,10 @@ const std::vector<ConfigKey>& config_schema() {
        1e9},
       {"schedule.eval_episodes", T::Int, "10",
        "greedy episodes per evaluation, run as one batch (paper: 10)", 1, 100000},
+      {"schedule.train_episode_steps", T::Int, "0",
+       "end online-phase episodes after this many steps, for every method (0: the env's own "
+       "limit; evaluation always keeps it)",
+       0, 1e9},
 
       {"ilpo.latent_actions", T::Int, "0",
        "|Z|, the number of latent actions; 0: the env's action count", 0, 1024},
@@ -108,6 +112,10 @@ const std::vector<ConfigKey>& config_schema() {
       {"ilpo.remap_importance_weights", T::Bool, "false",
        "step 2: weight each remap row by 1 / P(its action under the epsilon-greedy policy), so the "
        "remap learns which action yields a latent, not which one the greedy policy repeats"},
+      {"ilpo.outcome_memory", T::Bool, "false",
+       "step 2: remember how well each tried action's outcome fitted the latent policy at the "
+       "states visited, take a known action that fitted as well as a typical demonstration, "
+       "else try an untried one (the remap decides elsewhere)"},
       {"ilpo.act",
        T::Choice,
        "argmax_latent",

@@ -38,6 +38,7 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
   c.schedule.interactions = tree.get_int("schedule.interactions");
   c.schedule.eval_every = tree.get_int("schedule.eval_every");
   c.schedule.eval_episodes = static_cast<int>(tree.get_int("schedule.eval_episodes"));
+  c.schedule.train_episode_steps = tree.get_int("schedule.train_episode_steps");
 
   const nets::NetKind net_kind = nets::parse_net_kind(tree.get_string("ilpo.net"));
   methods::IlpoOptions& o = c.ilpo;
@@ -54,6 +55,7 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
   o.step2_adam.lr = tree.get_double("ilpo.remap_lr");
   o.epsilon = tree.get_double("ilpo.epsilon");
   o.remap_importance_weights = tree.get_bool("ilpo.remap_importance_weights");
+  o.outcome_memory = tree.get_bool("ilpo.outcome_memory");
   o.acting = methods::parse_latent_acting(tree.get_string("ilpo.act"));
   o.label_distance = methods::parse_label_distance(tree.get_string("ilpo.label_distance"));
   o.threads = c.threads;

@@ -33,6 +33,8 @@ struct ScheduleConfig {
   int64_t interactions = 0;
   int64_t eval_every = 0;
   int eval_episodes = 0;
+  /// > 0: online-phase episodes end (truncated) after this many steps; 0: the env's own limit.
+  int64_t train_episode_steps = 0;
 };
 
 struct ExperimentConfig {

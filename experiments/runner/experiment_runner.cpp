@@ -127,16 +127,22 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
   envs::StepResult result;
   envs::Observation observation = train_env->reset(envs::derive_seed(seed, kTrainEnv));
   ProgressLine progress(config.method + " seed " + std::to_string(seed), budget, "interactions");
+  int64_t train_episodes = 0;  // ended in the online phase
   for (int64_t t = 0; t < budget; ++t) {
     throw_if_interrupted();
     if (t % config.schedule.eval_every == 0) evaluate(t);
     progress.update(t, "return " + std::to_string(static_cast<int>(rows.back().return_mean)));
     const int action = method->act_online(*train_env, observation);
     train_env->step(action, result);
+    // A shorter training episode is a truncation like the env's own time limit.
+    if (config.schedule.train_episode_steps > 0 &&
+        train_env->elapsed_steps() >= config.schedule.train_episode_steps && !result.terminated)
+      result.truncated = true;
     method->observe_online({observation, action, result});
-    if (result.terminated || result.truncated)
+    if (result.terminated || result.truncated) {
+      ++train_episodes;
       train_env->reset(std::nullopt, observation);
-    else
+    } else
       observation = result.observation;
   }
   throw_if_interrupted();
@@ -144,6 +150,8 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
   if (method->learns_online()) {
     evaluate(budget);
     progress.finish(budget, "return " + std::to_string(static_cast<int>(rows.back().return_mean)));
+    spdlog::info("{} seed {}: the online phase ended {} episodes", config.method, seed,
+                 train_episodes);
   } else {
     evaluate(0);
     const CurveRow first = rows.back();  // a copy: rows grows below

@@ -50,6 +50,44 @@ struct Reader {
   }
 };
 
+// --- the outcome memory <-> an archive: its thresholds and its rows as tensors
+
+OutputArchive write_memory(const methods::OutcomeMemory& m) {
+  OutputArchive a;
+  a.write("num_actions", static_cast<int64_t>(m.num_actions()));
+  a.write("radius", m.radius());
+  a.write("good_cost", m.good_cost());
+  const int64_t rows = m.size();
+  // from_blob does not copy: clone so the archive owns its data.
+  a.write("embeddings", torch::from_blob(const_cast<float*>(m.embeddings().data()),
+                                         {rows, m.embedding_size()}, torch::kFloat32)
+                            .clone());
+  std::vector<int64_t> actions(m.actions().begin(), m.actions().end());
+  a.write("actions", torch::tensor(actions, torch::kInt64));
+  a.write("costs", torch::tensor(m.costs(), torch::kFloat32));
+  return a;
+}
+
+std::shared_ptr<const methods::OutcomeMemory> read_memory(Reader r) {
+  const torch::Tensor embeddings =
+      r.value("embeddings").toTensor().to(torch::kFloat32).contiguous();
+  const torch::Tensor actions = r.value("actions").toTensor().to(torch::kInt64).contiguous();
+  const torch::Tensor costs = r.value("costs").toTensor().to(torch::kFloat32).contiguous();
+  const int64_t num_actions = r.integer("num_actions");
+  const int64_t rows = actions.numel();
+  if (embeddings.dim() != 2 || embeddings.size(0) != rows || costs.numel() != rows ||
+      embeddings.size(1) < 1 || num_actions < 1 ||
+      (rows > 0 &&
+       (actions.min().item<int64_t>() < 0 || actions.max().item<int64_t>() >= num_actions)))
+    throw InputError(r.path + ": checkpoint's outcome_memory is inconsistent");
+  auto m = std::make_shared<methods::OutcomeMemory>(
+      static_cast<int>(num_actions), embeddings.size(1), r.real("radius"), r.real("good_cost"));
+  for (int64_t i = 0; i < rows; ++i)
+    m->add(embeddings.data_ptr<float>() + i * embeddings.size(1),
+           static_cast<int>(actions.data_ptr<int64_t>()[i]), costs.data_ptr<float>()[i]);
+  return m;
+}
+
 // --- options and summary <-> archives
 
 OutputArchive write_options(const nets::LatentModelOptions& o) {
@@ -224,7 +262,8 @@ Step1Checkpoint load_step1(const std::string& path, const c10::Device& device) {
 
 void save_step2(const std::string& path, const nets::LatentModel& model,
                 const methods::Step1Summary& summary, const nets::ActionRemap& remap,
-                int64_t remap_updates, methods::LatentActing acting) {
+                int64_t remap_updates, methods::LatentActing acting,
+                const methods::OutcomeMemory* memory) {
   OutputArchive root;
   root.write("format", std::string(kStep2Format));
   root.write("version", kVersion);
@@ -236,6 +275,10 @@ void save_step2(const std::string& path, const nets::LatentModel& model,
   root.write("action_remap", weights);
   root.write("remap_updates", remap_updates);
   root.write("acting", std::string(methods::to_string(acting)));
+  if (memory != nullptr) {
+    OutputArchive memory_archive = write_memory(*memory);
+    root.write("outcome_memory", memory_archive);
+  }
   save_archive_atomically(root, path);
 }
 
@@ -257,6 +300,8 @@ Step2Checkpoint load_step2(const std::string& path, const c10::Device& device) {
   } catch (const InputError& e) {
     throw InputError(path + ": " + e.what());
   }
+  InputArchive memory;
+  if (root.try_read("outcome_memory", memory)) c.memory = read_memory(Reader{memory, path});
   return c;
 }
 

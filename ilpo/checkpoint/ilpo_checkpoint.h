@@ -6,11 +6,13 @@
 /// acting and for starting step 2, not for resuming an interrupted step 1.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include <c10/core/Device.h>
 
 #include "ilpo/methods/ilpo/ilpo_options.h"
+#include "ilpo/methods/ilpo/outcome_memory.h"
 #include "ilpo/methods/ilpo/step1_summary.h"
 #include "ilpo/nets/action_remap.h"
 #include "ilpo/nets/latent_model.h"
@@ -31,6 +33,8 @@ struct Step2Checkpoint {
   int64_t remap_updates = 0;  ///< remapping steps taken when it was saved
   /// How the run that saved it acted greedily (files from before the option: ArgmaxLatent).
   methods::LatentActing acting = methods::LatentActing::ArgmaxLatent;
+  /// The run's outcome memory (IlpoOptions::outcome_memory); null when it had none.
+  std::shared_ptr<const methods::OutcomeMemory> memory;
 };
 
 /// Throws ilpo::InputError when the file cannot be written.
@@ -42,7 +46,8 @@ Step1Checkpoint load_step1(const std::string& path, const c10::Device& device = 
 
 void save_step2(const std::string& path, const nets::LatentModel& model,
                 const methods::Step1Summary& summary, const nets::ActionRemap& remap,
-                int64_t remap_updates, methods::LatentActing acting);
+                int64_t remap_updates, methods::LatentActing acting,
+                const methods::OutcomeMemory* memory = nullptr);
 Step2Checkpoint load_step2(const std::string& path, const c10::Device& device = c10::Device("cpu"));
 
 }  // namespace ilpo::checkpoint

@@ -24,6 +24,15 @@ nets::LatentModel trained_looking_model() {
   return model;
 }
 
+// The action remapping network for trained_looking_model's 4-D states: 3 latents, 5 actions.
+nets::ActionRemap small_remap() {
+  nets::ActionRemapOptions ro;
+  ro.observation_shape = {4};
+  ro.latents = 3;
+  ro.num_actions = 5;
+  return nets::ActionRemap(ro);
+}
+
 }  // namespace
 
 TEST_CASE("a step-1 checkpoint restores identical outputs and its summary", "[ilpo][checkpoint]") {
@@ -90,11 +99,7 @@ TEST_CASE("a conv step-1 checkpoint keeps whether G has skip connections", "[ilp
 TEST_CASE("a step-2 checkpoint restores both networks", "[ilpo][checkpoint]") {
   test::TempDir dir;
   nets::LatentModel model = trained_looking_model();
-  nets::ActionRemapOptions ro;
-  ro.observation_shape = {4};
-  ro.latents = 3;
-  ro.num_actions = 5;
-  nets::ActionRemap remap(ro);
+  nets::ActionRemap remap = small_remap();
   const std::string path = (dir.path() / "step2.pt").string();
   checkpoint::save_step2(path, model, methods::Step1Summary{}, remap, 42,
                          methods::LatentActing::Marginal);
@@ -107,8 +112,33 @@ TEST_CASE("a step-2 checkpoint restores both networks", "[ilpo][checkpoint]") {
   const torch::Tensor z = torch::tensor({0, 1, 2, 2, 1, 0}, torch::kInt64);
   CHECK(torch::equal(remap->forward(s, z), loaded.remap->forward(s, z)));
   CHECK(torch::equal(model->policy_logits(s), loaded.model->policy_logits(s)));
+  CHECK(loaded.memory == nullptr);  // saved without one
   // A step-2 file is not a step-1 file.
   CHECK_THROWS_AS(checkpoint::load_step1(path), InputError);
+}
+
+TEST_CASE("a step-2 checkpoint keeps the outcome memory and its choices", "[ilpo][checkpoint]") {
+  test::TempDir dir;
+  nets::LatentModel model = trained_looking_model();
+  nets::ActionRemap remap = small_remap();
+  methods::OutcomeMemory memory(5, 2, 0.25, 1.5);
+  const float here[2] = {1.0f, 2.0f}, there[2] = {-1.0f, 0.5f};
+  memory.add(here, 4, 0.5f);
+  memory.add(there, 1, 3.0f);
+  memory.add(here, 2, 2.0f);
+  const std::string path = (dir.path() / "step2.pt").string();
+  checkpoint::save_step2(path, model, methods::Step1Summary{}, remap, 7,
+                         methods::LatentActing::Marginal, &memory);
+  const checkpoint::Step2Checkpoint loaded = checkpoint::load_step2(path);
+  REQUIRE(loaded.memory != nullptr);
+  CHECK(loaded.memory->radius() == 0.25);
+  CHECK(loaded.memory->good_cost() == 1.5);
+  CHECK(loaded.memory->embeddings() == memory.embeddings());
+  CHECK(loaded.memory->actions() == memory.actions());
+  CHECK(loaded.memory->costs() == memory.costs());
+  const float scores[5] = {0.1f, 0.9f, 0.0f, 0.0f, 0.0f};
+  CHECK(loaded.memory->choose(here, scores) == 4);
+  CHECK(loaded.memory->choose(there, scores) == 0);  // 1 fitted badly: the best untried
 }
 
 TEST_CASE("bad checkpoint files are rejected with the path in the message", "[ilpo][checkpoint]") {

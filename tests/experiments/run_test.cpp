@@ -70,6 +70,25 @@ TEST_CASE("an ILPO run saves checkpoints that ilpo eval loads and plays", "[run]
   CHECK_THAT(missing.output, Catch::Contains("nothing.pt"));
 }
 
+TEST_CASE("shorter training episodes and the outcome memory reach the run and its checkpoint",
+          "[run][cli][eval]") {
+  TempDir dir("memory");
+  const std::string out = dir.str() + "/out";
+  // CartPole cannot fall within 5 steps of its start, so 100 interactions are 20 episodes.
+  const auto r = run_ilpo(
+      "run --set ilpo.epochs=1 --set demos.generate.steps=2000 --set demos.cache_dir=" + dir.str() +
+      "/demos --set schedule.interactions=100 --set schedule.train_episode_steps=5 --set "
+      "ilpo.outcome_memory=true --set schedule.eval_episodes=2 --out " +
+      out);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, Catch::Contains("the online phase ended 20 episodes"));
+  CHECK_THAT(r.output, Catch::Contains("outcome memory, good fit <="));
+  const auto e = run_ilpo("eval " + out + "/seed_0 --env CartPole-v1 --episodes 2");
+  INFO(e.output);
+  CHECK(e.status == 0);
+}
+
 TEST_CASE("an env without the named expert gets no score and no expert claim", "[run][cli]") {
   TempDir dir("noexpert");
   const auto r = run_ilpo(

@@ -1,8 +1,11 @@
 #include "ilpo/methods/ilpo/checkpoint_policy.h"
 
+#include <stdexcept>
+
 #include "envs/input_error.h"
 #include "ilpo/common/device.h"
 #include "ilpo/common/observation_tensor.h"
+#include "ilpo/methods/ilpo/latent_labeling.h"
 
 namespace ilpo::methods {
 
@@ -18,8 +21,21 @@ torch::Tensor ilpo_action_scores(nets::LatentModelImpl& model, nets::ActionRemap
 }
 
 torch::Tensor greedy_ilpo_actions(nets::LatentModelImpl& model, nets::ActionRemapImpl& remap,
-                                  const torch::Tensor& raw_states, LatentActing acting) {
-  return ilpo_action_scores(model, remap, raw_states, acting).argmax(1).cpu();
+                                  const torch::Tensor& raw_states, LatentActing acting,
+                                  const OutcomeMemory* memory) {
+  const torch::Tensor scores = ilpo_action_scores(model, remap, raw_states, acting);
+  if (memory == nullptr) return scores.argmax(1).cpu();
+  const torch::Tensor cpu_scores = scores.to(torch::kCPU, torch::kFloat32).contiguous();
+  const torch::Tensor embeddings = state_embeddings(model, raw_states);
+  if (embeddings.size(1) != memory->embedding_size() || cpu_scores.size(1) != memory->num_actions())
+    throw std::invalid_argument("greedy_ilpo_actions: the outcome memory does not fit the model");
+  const int64_t rows = raw_states.size(0);
+  torch::Tensor actions = torch::empty({rows}, torch::kInt64);
+  int64_t* out = actions.data_ptr<int64_t>();
+  for (int64_t i = 0; i < rows; ++i)
+    out[i] = memory->choose(embeddings.data_ptr<float>() + i * embeddings.size(1),
+                            cpu_scores.data_ptr<float>() + i * cpu_scores.size(1));
+  return actions;
 }
 
 CheckpointPolicy::CheckpointPolicy(const std::string& step2_path, envs::EnvSpec spec,
@@ -45,16 +61,16 @@ CheckpointPolicy::CheckpointPolicy(const std::string& step2_path, envs::EnvSpec 
 
 int CheckpointPolicy::act_online(const envs::Env&, const envs::Observation& observation) {
   const auto s = common::observation_tensor(observation, 1, spec_.observation_space, device_);
-  return static_cast<int>(
-      greedy_ilpo_actions(*checkpoint_.model, *checkpoint_.remap, s, checkpoint_.acting)
-          .item<int64_t>());
+  return static_cast<int>(greedy_ilpo_actions(*checkpoint_.model, *checkpoint_.remap, s,
+                                              checkpoint_.acting, checkpoint_.memory.get())
+                              .item<int64_t>());
 }
 
 void CheckpointPolicy::act_greedy(envs::VectorEnv& envs, std::vector<int>& actions) {
   const auto s = common::observation_tensor(envs.observations(), envs.size(),
                                             spec_.observation_space, device_);
-  const torch::Tensor a =
-      greedy_ilpo_actions(*checkpoint_.model, *checkpoint_.remap, s, checkpoint_.acting);
+  const torch::Tensor a = greedy_ilpo_actions(*checkpoint_.model, *checkpoint_.remap, s,
+                                              checkpoint_.acting, checkpoint_.memory.get());
   actions.resize(static_cast<size_t>(envs.size()));
   const int64_t* p = a.data_ptr<int64_t>();
   for (int i = 0; i < envs.size(); ++i) actions[static_cast<size_t>(i)] = static_cast<int>(p[i]);

@@ -2,7 +2,8 @@
 /// ILPO's greedy policy (LatentActing: a = argmax π_ξ(a | argmax π(z|s), s), or the argmax of
 /// Σ_z π(z|s) π_ξ(a | z, s)), as free functions shared by the learning method and by
 /// CheckpointPolicy, which acts from a saved step-2 checkpoint as the run that saved it did
-/// (`ilpo eval`). CheckpointPolicy only acts: it does not learn.
+/// (`ilpo eval`), with its outcome memory when it had one. CheckpointPolicy only acts: it does not
+/// learn.
 
 #include <string>
 
@@ -16,9 +17,11 @@ namespace ilpo::methods {
 /// ArgmaxLatent: π_ξ's logits for the likeliest latent; Marginal: Σ_z π(z|s) π_ξ(a | z, s).
 torch::Tensor ilpo_action_scores(nets::LatentModelImpl& model, nets::ActionRemapImpl& remap,
                                  const torch::Tensor& raw_states, LatentActing acting);
-/// Greedy actions (int64, on the CPU): the argmax of ilpo_action_scores.
+/// Greedy actions (int64, on the CPU): the argmax of ilpo_action_scores, or with a memory
+/// (IlpoOptions::outcome_memory) its choice given those scores.
 torch::Tensor greedy_ilpo_actions(nets::LatentModelImpl& model, nets::ActionRemapImpl& remap,
-                                  const torch::Tensor& raw_states, LatentActing acting);
+                                  const torch::Tensor& raw_states, LatentActing acting,
+                                  const OutcomeMemory* memory = nullptr);
 
 class CheckpointPolicy : public Method {
  public:

@@ -151,6 +151,47 @@ void IlpoMethod::train_offline() {
   learner_ = std::make_unique<RemapLearner>(remap_, s2);
   trained_ = true;
   compute_offline_diagnostics();
+  if (options_.outcome_memory) start_outcome_memory();
+}
+
+void IlpoMethod::start_outcome_memory() {
+  const data::Transitions& val = demos_.validation;
+  if (val.size() == 0)
+    throw InputError(
+        "ilpo.outcome_memory: needs validation demonstrations (demos.validation_fraction > 0) to "
+        "set its thresholds");
+  torch::NoGradGuard no_grad;
+  std::vector<torch::Tensor> fits, closest;
+  int64_t embedding_size = 0;
+  for (int64_t begin = 0; begin < val.size(); begin += kDiagnosticChunk) {
+    const int64_t len = std::min(kDiagnosticChunk, val.size() - begin);
+    const torch::Tensor s = val.states.narrow(0, begin, len).to(device_, torch::kFloat32);
+    const torch::Tensor s2 = val.next_states.narrow(0, begin, len).to(device_, torch::kFloat32);
+    const torch::Tensor d = latent_distances(*model_, s, s2, options_.label_distance);
+    fits.push_back(latent_policy_fit(d, latent_probabilities(s)).cpu());
+    // The memory compares states in E_p's space, whatever the labels' distance is.
+    const torch::Tensor de = options_.label_distance == LabelDistance::Embedding
+                                 ? d
+                                 : latent_distances(*model_, s, s2, LabelDistance::Embedding);
+    closest.push_back(std::get<0>(de.min(1)).cpu());
+    if (begin == 0) embedding_size = state_embeddings(*model_, s.narrow(0, 0, 1)).size(1);
+  }
+  // The demonstrator's typical transition sets both thresholds: an action is good enough when
+  // its outcome fits the latent policy as well as the median demonstrated one does, and two
+  // states are the same when they are no further apart than the median demonstrated outcome is
+  // from its closest latent's prediction (what step 1 cannot resolve anyway).
+  const auto median = [](const std::vector<torch::Tensor>& parts) {
+    return torch::quantile(torch::cat(parts).to(torch::kFloat64), 0.5).item<double>();
+  };
+  const double good_cost = median(fits), radius = median(closest);
+  memory_.emplace(static_cast<int>(spec_.num_actions), embedding_size, radius, good_cost);
+  spdlog::info("ilpo step 2: outcome memory, good fit <= {:.3f}, same state within {:.3f}",
+               good_cost, radius);
+}
+
+torch::Tensor IlpoMethod::latent_probabilities(const torch::Tensor& raw_states) {
+  torch::NoGradGuard no_grad;
+  return torch::softmax(model_->policy_logits(model_->to_model_states(raw_states)), 1);
 }
 
 void IlpoMethod::compute_offline_diagnostics() {
@@ -188,7 +229,8 @@ void IlpoMethod::stream_step1_from(std::string dataset_dir, std::vector<int64_t>
 }
 
 torch::Tensor IlpoMethod::greedy_actions(const torch::Tensor& raw_states) {
-  return greedy_ilpo_actions(*model_, *remap_, raw_states, options_.acting);
+  return greedy_ilpo_actions(*model_, *remap_, raw_states, options_.acting,
+                             memory_ ? &*memory_ : nullptr);
 }
 
 int IlpoMethod::act_online(const envs::Env&, const envs::Observation& observation) {
@@ -219,9 +261,13 @@ void IlpoMethod::observe_online(const OnlineTransition& t) {
       common::observation_tensor(t.observation, 1, spec_.observation_space, device_);
   const torch::Tensor s2 =
       common::observation_tensor(t.result.observation, 1, spec_.observation_space, device_);
-  const int64_t z = closest_latents(*model_, s, s2, options_.label_distance).item<int64_t>();
   {
-    torch::NoGradGuard no_grad;
+    torch::NoGradGuard no_grad;  // labelling and the memory; the remap's update below has grads
+    const torch::Tensor distances = latent_distances(*model_, s, s2, options_.label_distance);
+    const int64_t z = distances.argmin(1).item<int64_t>();
+    if (memory_)
+      memory_->add(state_embeddings(*model_, s).data_ptr<float>(), t.action,
+                   latent_policy_fit(distances, latent_probabilities(s)).item<float>());
     // Without act_online before (a caller feeding its own transitions), the row weighs 1.
     const double weight = options_.remap_importance_weights && t.action == last_action_
                               ? 1.0 / last_action_probability_
@@ -289,8 +335,8 @@ void IlpoMethod::save_step1(const std::string& path) const {
 
 void IlpoMethod::save_step2(const std::string& path) const {
   require_trained("save_step2");
-  checkpoint::save_step2(path, model_, step1_summary_, remap_, learner_->updates(),
-                         options_.acting);
+  checkpoint::save_step2(path, model_, step1_summary_, remap_, learner_->updates(), options_.acting,
+                         memory_ ? &*memory_ : nullptr);
 }
 
 void IlpoMethod::save_checkpoint(const std::string& dir) const {

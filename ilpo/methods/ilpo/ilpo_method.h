@@ -21,6 +21,7 @@
 #include "envs/random.h"
 #include "ilpo/data/transitions.h"
 #include "ilpo/methods/ilpo/ilpo_options.h"
+#include "ilpo/methods/ilpo/outcome_memory.h"
 #include "ilpo/methods/ilpo/remap_learner.h"
 #include "ilpo/methods/ilpo/step1_trainer.h"
 #include "ilpo/methods/method.h"
@@ -76,6 +77,10 @@ class IlpoMethod : public Method {
   /// Greedy actions for raw observation rows (N x ...), as int64 on the CPU.
   torch::Tensor greedy_actions(const torch::Tensor& raw_states);
   void compute_offline_diagnostics();
+  /// Sets up the outcome memory's thresholds from the validation demonstrations.
+  void start_outcome_memory();
+  /// π(z|s) for raw states B x ..., B x Z on the model's device.
+  torch::Tensor latent_probabilities(const torch::Tensor& raw_states);
   void require_trained(const char* what) const;
 
   IlpoOptions options_;
@@ -90,6 +95,7 @@ class IlpoMethod : public Method {
   nets::LatentModel model_{nullptr};
   nets::ActionRemap remap_{nullptr};
   std::unique_ptr<RemapLearner> learner_;
+  std::optional<OutcomeMemory> memory_;  ///< with options_.outcome_memory, after train_offline
   envs::Rng explore_rng_;
   /// P(the last act_online's action | its state) under the ε-greedy policy, and that action:
   /// observe_online's row weight with remap_importance_weights.

@@ -91,6 +91,11 @@ struct IlpoOptions {
   /// spawn: README, Figure 5).
   bool remap_importance_weights = false;
   LabelDistance label_distance = LabelDistance::Auto;
+  /// Act through an OutcomeMemory of how well each tried action's outcome fitted the latent
+  /// policy at the states the agent has been in, trying untried actions where none fitted; the
+  /// parametric policy (acting, below) decides elsewhere. Needs validation demonstrations, which
+  /// set its two thresholds.
+  bool outcome_memory = false;
   /// The greedy action, while learning (the 1 - ε part) and when evaluated; saved with step 2.
   LatentActing acting = LatentActing::ArgmaxLatent;
 

@@ -30,6 +30,18 @@ torch::Tensor latent_distances(nets::LatentModelImpl& model, const torch::Tensor
   return (predicted_embedding - next_embedding.unsqueeze(1)).square().sum(-1);
 }
 
+torch::Tensor latent_policy_fit(const torch::Tensor& distances, const torch::Tensor& latent_probs) {
+  return (torch::log1p(distances) * latent_probs).sum(-1);
+}
+
+torch::Tensor state_embeddings(nets::LatentModelImpl& model, const torch::Tensor& raw_states) {
+  torch::NoGradGuard no_grad;
+  return model.encoder->forward(model.to_model_states(raw_states))
+      .flatten(1)
+      .to(torch::kCPU, torch::kFloat32)
+      .contiguous();
+}
+
 torch::Tensor closest_latents(nets::LatentModelImpl& model, const torch::Tensor& raw_states,
                               const torch::Tensor& raw_next_states, LabelDistance distance) {
   return latent_distances(model, raw_states, raw_next_states, distance).argmin(1);

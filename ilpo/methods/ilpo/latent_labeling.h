@@ -19,6 +19,17 @@ namespace ilpo::methods {
 torch::Tensor latent_distances(nets::LatentModelImpl& model, const torch::Tensor& raw_states,
                                const torch::Tensor& raw_next_states, LabelDistance distance);
 
+/// How well outcomes fit the latent policy: Σ_z π(z|s) log(1 + d(s', z)) over the last
+/// dimension, for label distances (latent_distances) and π(z|s) of broadcastable shapes (B x Z,
+/// or |A| x Z against Z for every action's outcome at one state). Lower is better. The log keeps
+/// one far latent from outweighing the near ones: what matters is which prediction the outcome
+/// is close to.
+torch::Tensor latent_policy_fit(const torch::Tensor& distances, const torch::Tensor& latent_probs);
+
+/// E_p(s) for raw states B x ..., flattened to float B x embedding on the CPU: the space
+/// embedding label distances, and the OutcomeMemory, compare states in.
+torch::Tensor state_embeddings(nets::LatentModelImpl& model, const torch::Tensor& raw_states);
+
 /// z_t = argmin_z distance(s', s + G(E_p(s), z)) for raw states B x ... and raw next states
 /// B x ...; returns int64 B on the model's device. No gradients. See LabelDistance for the metric
 /// (Auto: embedding distance for conv models, state distance for mlp ones).
