@@ -150,7 +150,7 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
   if (method->learns_online()) {
     evaluate(budget);
     progress.finish(budget, "return " + std::to_string(static_cast<int>(rows.back().return_mean)));
-    spdlog::info("{} seed {}: the online phase ended {} episodes", config.method, seed,
+    spdlog::info("{} seed {}: online-phase episodes ended: {}", config.method, seed,
                  train_episodes);
   } else {
     evaluate(0);

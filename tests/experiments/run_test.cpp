@@ -82,7 +82,7 @@ TEST_CASE("shorter training episodes and the outcome memory reach the run and it
       out);
   INFO(r.output);
   REQUIRE(r.status == 0);
-  CHECK_THAT(r.output, Catch::Contains("the online phase ended 20 episodes"));
+  CHECK_THAT(r.output, Catch::Contains("online-phase episodes ended: 20"));
   CHECK_THAT(r.output, Catch::Contains("outcome memory, good fit <="));
   const auto e = run_ilpo("eval " + out + "/seed_0 --env CartPole-v1 --episodes 2");
   INFO(e.output);
