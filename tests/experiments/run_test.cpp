@@ -87,6 +87,19 @@ TEST_CASE("shorter training episodes and the outcome memory reach the run and it
   const auto e = run_ilpo("eval " + out + "/seed_0 --env CartPole-v1 --episodes 2");
   INFO(e.output);
   CHECK(e.status == 0);
+  // Without validation demonstrations the memory has no thresholds: one line, exit 2, before
+  // step 1 trains.
+  const auto bad = run_ilpo(
+      "run --set ilpo.epochs=1 --set demos.generate.steps=2000 --set "
+      "demos.cache_dir=" +
+      dir.str() +
+      "/demos --set "
+      "demos.validation_fraction=0 --set ilpo.outcome_memory=true --out " +
+      dir.str() + "/bad");
+  INFO(bad.output);
+  CHECK(bad.status == 2);
+  CHECK_THAT(bad.output, Catch::Contains("ilpo.outcome_memory: needs validation demonstrations"));
+  CHECK_THAT(bad.output, !Catch::Contains("epoch 1/1"));
 }
 
 TEST_CASE("an env without the named expert gets no score and no expert claim", "[run][cli]") {

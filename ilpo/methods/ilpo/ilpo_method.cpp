@@ -99,6 +99,11 @@ IlpoMethod::IlpoMethod(IlpoOptions options, envs::EnvSpec spec,
 
 void IlpoMethod::train_offline() {
   if (trained_) throw std::logic_error("ilpo: train_offline called twice");
+  // Checked before step 1, so that the error costs no training.
+  if (options_.outcome_memory && demos_.validation.size() == 0)
+    throw InputError(
+        "ilpo.outcome_memory: needs validation demonstrations to set its thresholds (raise "
+        "demos.validation_fraction, or record more episodes)");
   if (!options_.step1_checkpoint.empty()) {
     checkpoint::Step1Checkpoint loaded = checkpoint::load_step1(options_.step1_checkpoint, device_);
     const auto& lo = loaded.model->options();
@@ -156,10 +161,6 @@ void IlpoMethod::train_offline() {
 
 void IlpoMethod::start_outcome_memory() {
   const data::Transitions& val = demos_.validation;
-  if (val.size() == 0)
-    throw InputError(
-        "ilpo.outcome_memory: needs validation demonstrations (demos.validation_fraction > 0) to "
-        "set its thresholds");
   torch::NoGradGuard no_grad;
   std::vector<torch::Tensor> fits, closest;
   int64_t embedding_size = 0;
