@@ -89,6 +89,10 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
   try {
     if (c.method == "bc") methods::validate(c.bc);
     if (c.method == "bco") methods::validate(c.bco);
+    if (c.method == "ilpo" && c.ilpo.outcome_memory && c.demos.validation_fraction <= 0.0)
+      throw InputError(
+          "ilpo.outcome_memory: needs validation demonstrations to set its thresholds, and "
+          "demos.validation_fraction is 0");
   } catch (const InputError& e) {
     throw InputError(tree.source() + ": " + e.what());
   }
