@@ -97,7 +97,7 @@ void play_oracle(nets::LatentModelImpl& model, envs::Env& env, uint64_t seed,
   std::string actions;
   for (int t = 0;; ++t) {
     const torch::Tensor s = observation_row(env, observation, device);
-    const torch::Tensor pz = torch::softmax(model.policy_logits(model.to_model_states(s)), 1)[0];
+    const torch::Tensor pz = methods::latent_probabilities(model, s)[0];
     const int64_t likeliest = pz.argmax().item<int64_t>();
     const torch::Tensor d = every_action_outcome(model, env, s, distance).second;
     // Each action's cost: |A|.
@@ -156,7 +156,7 @@ void run_labels(const LabelsArgs& args) {
   envs::Observation observation = env->reset(args.seed);
   for (size_t t = 0; t <= walk.size(); ++t) {
     const torch::Tensor s = observation_row(*env, observation, device);
-    const torch::Tensor pz = torch::softmax(model.policy_logits(model.to_model_states(s)), 1)[0];
+    const torch::Tensor pz = methods::latent_probabilities(model, s)[0];
     std::printf("step %zu  pi(z|s):", t);
     for (int64_t z = 0; z < pz.size(0); ++z) std::printf(" %.2f", pz[z].item<double>());
     std::printf("  | labels:");

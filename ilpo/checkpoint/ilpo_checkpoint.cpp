@@ -1,6 +1,7 @@
 #include "ilpo/checkpoint/ilpo_checkpoint.h"
 
 #include <filesystem>
+#include <stdexcept>
 
 #include <torch/torch.h>
 
@@ -80,8 +81,13 @@ std::shared_ptr<const methods::OutcomeMemory> read_memory(Reader r) {
       (rows > 0 &&
        (actions.min().item<int64_t>() < 0 || actions.max().item<int64_t>() >= num_actions)))
     throw InputError(r.path + ": checkpoint's outcome_memory is inconsistent");
-  auto m = std::make_shared<methods::OutcomeMemory>(
-      static_cast<int>(num_actions), embeddings.size(1), r.real("radius"), r.real("good_cost"));
+  std::shared_ptr<methods::OutcomeMemory> m;
+  try {
+    m = std::make_shared<methods::OutcomeMemory>(static_cast<int>(num_actions), embeddings.size(1),
+                                                 r.real("radius"), r.real("good_cost"));
+  } catch (const std::invalid_argument& e) {  // a negative or NaN radius
+    throw InputError(r.path + ": checkpoint's outcome_memory: " + e.what());
+  }
   for (int64_t i = 0; i < rows; ++i)
     m->add(embeddings.data_ptr<float>() + i * embeddings.size(1),
            static_cast<int>(actions.data_ptr<int64_t>()[i]), costs.data_ptr<float>()[i]);

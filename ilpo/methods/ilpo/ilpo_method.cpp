@@ -169,7 +169,7 @@ void IlpoMethod::start_outcome_memory() {
     const torch::Tensor s = val.states.narrow(0, begin, len).to(device_, torch::kFloat32);
     const torch::Tensor s2 = val.next_states.narrow(0, begin, len).to(device_, torch::kFloat32);
     const torch::Tensor d = latent_distances(*model_, s, s2, options_.label_distance);
-    fits.push_back(latent_policy_fit(d, latent_probabilities(s)).cpu());
+    fits.push_back(latent_policy_fit(d, latent_probabilities(*model_, s)).cpu());
     // The memory compares states in E_p's space, whatever the labels' distance is.
     const torch::Tensor de = options_.label_distance == LabelDistance::Embedding
                                  ? d
@@ -188,11 +188,6 @@ void IlpoMethod::start_outcome_memory() {
   memory_.emplace(static_cast<int>(spec_.num_actions), embedding_size, radius, good_cost);
   spdlog::info("ilpo step 2: outcome memory, good fit <= {:.3f}, same state within {:.3f}",
                good_cost, radius);
-}
-
-torch::Tensor IlpoMethod::latent_probabilities(const torch::Tensor& raw_states) {
-  torch::NoGradGuard no_grad;
-  return torch::softmax(model_->policy_logits(model_->to_model_states(raw_states)), 1);
 }
 
 void IlpoMethod::compute_offline_diagnostics() {
@@ -268,7 +263,7 @@ void IlpoMethod::observe_online(const OnlineTransition& t) {
     const int64_t z = distances.argmin(1).item<int64_t>();
     if (memory_)
       memory_->add(state_embeddings(*model_, s).data_ptr<float>(), t.action,
-                   latent_policy_fit(distances, latent_probabilities(s)).item<float>());
+                   latent_policy_fit(distances, latent_probabilities(*model_, s)).item<float>());
     // Without act_online before (a caller feeding its own transitions), the row weighs 1.
     const double weight = options_.remap_importance_weights && t.action == last_action_
                               ? 1.0 / last_action_probability_

@@ -79,8 +79,6 @@ class IlpoMethod : public Method {
   void compute_offline_diagnostics();
   /// Sets up the outcome memory's thresholds from the validation demonstrations.
   void start_outcome_memory();
-  /// π(z|s) for raw states B x ..., B x Z on the model's device.
-  torch::Tensor latent_probabilities(const torch::Tensor& raw_states);
   void require_trained(const char* what) const;
 
   IlpoOptions options_;

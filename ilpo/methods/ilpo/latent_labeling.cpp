@@ -34,6 +34,11 @@ torch::Tensor latent_policy_fit(const torch::Tensor& distances, const torch::Ten
   return (torch::log1p(distances) * latent_probs).sum(-1);
 }
 
+torch::Tensor latent_probabilities(nets::LatentModelImpl& model, const torch::Tensor& raw_states) {
+  torch::NoGradGuard no_grad;
+  return torch::softmax(model.policy_logits(model.to_model_states(raw_states)), 1);
+}
+
 torch::Tensor state_embeddings(nets::LatentModelImpl& model, const torch::Tensor& raw_states) {
   torch::NoGradGuard no_grad;
   return model.encoder->forward(model.to_model_states(raw_states))

@@ -26,6 +26,9 @@ torch::Tensor latent_distances(nets::LatentModelImpl& model, const torch::Tensor
 /// is close to.
 torch::Tensor latent_policy_fit(const torch::Tensor& distances, const torch::Tensor& latent_probs);
 
+/// π(z|s) for raw states B x ...: B x Z on the model's device. No gradients.
+torch::Tensor latent_probabilities(nets::LatentModelImpl& model, const torch::Tensor& raw_states);
+
 /// E_p(s) for raw states B x ..., flattened to float B x embedding on the CPU: the space
 /// embedding label distances, and the OutcomeMemory, compare states in.
 torch::Tensor state_embeddings(nets::LatentModelImpl& model, const torch::Tensor& raw_states);
