@@ -116,6 +116,9 @@ const std::vector<ConfigKey>& config_schema() {
        "step 2: remember how well each tried action's outcome fitted the latent policy at the "
        "states visited, take a known action that fitted as well as a typical demonstration, "
        "else try an untried one (the remap decides elsewhere)"},
+      {"ilpo.remap_fitting_rows", T::Bool, "false",
+       "step 2 with ilpo.outcome_memory: the remap learns only from transitions whose outcome "
+       "fitted the latent policy as well as a typical demonstration"},
       {"ilpo.act",
        T::Choice,
        "argmax_latent",

@@ -56,6 +56,7 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
   o.epsilon = tree.get_double("ilpo.epsilon");
   o.remap_importance_weights = tree.get_bool("ilpo.remap_importance_weights");
   o.outcome_memory = tree.get_bool("ilpo.outcome_memory");
+  o.remap_fitting_rows = tree.get_bool("ilpo.remap_fitting_rows");
   o.acting = methods::parse_latent_acting(tree.get_string("ilpo.act"));
   o.label_distance = methods::parse_label_distance(tree.get_string("ilpo.label_distance"));
   o.threads = c.threads;
@@ -93,6 +94,10 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
       throw InputError(
           "ilpo.outcome_memory: needs validation demonstrations to set its thresholds, and "
           "demos.validation_fraction is 0");
+    if (c.method == "ilpo" && c.ilpo.remap_fitting_rows && !c.ilpo.outcome_memory)
+      throw InputError(
+          "ilpo.remap_fitting_rows: needs ilpo.outcome_memory: true, whose good-fit threshold "
+          "decides which transitions fitted");
   } catch (const InputError& e) {
     throw InputError(tree.source() + ": " + e.what());
   }

@@ -6,6 +6,7 @@
 
 #include "core_test_utils.h"
 #include "envs/input_error.h"
+#include "envs/random.h"
 #include "envs/registry.h"
 #include "ilpo/common/device.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
@@ -44,6 +45,8 @@ TEST_CASE("IlpoMethod rejects bad options and unreadable observation spaces", "[
   CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.device = "tpu"; }), spec, {}),
                   InputError);
   CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.latent_actions = -1; }), spec, {}),
+                  InputError);
+  CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.remap_fitting_rows = true; }), spec, {}),
                   InputError);
   auto image = spec;
   image.observation_space.dtype = envs::ObsDtype::UInt8;
@@ -124,6 +127,37 @@ TEST_CASE("IlpoMethod labels, stores and learns from online transitions", "[ilpo
   CHECK(test::metric(after, "step2_updates") == 40 - 32 + 1);
   CHECK(std::isfinite(test::metric(after, "step2_loss")));
   CHECK(test::metric(after, "step2_remap_accuracy") >= 0.0);
+}
+
+TEST_CASE("with remap_fitting_rows the remap learns only from the transitions that fitted",
+          "[ilpo][method]") {
+  auto env = envs::make_env("CartPole-v1");
+  methods::IlpoOptions o = quick_ilpo_options();
+  o.outcome_memory = true;
+  methods::IlpoMethod every_row(o, env->spec(), ilpo_split());
+  o.remap_fitting_rows = true;
+  methods::IlpoMethod fitting(o, env->spec(), ilpo_split());
+  every_row.train_offline();
+  fitting.train_offline();
+  // The same transitions to both: a uniformly random policy's.
+  envs::Observation obs = env->reset(11);
+  envs::StepResult result;
+  envs::Rng rng(5);
+  for (int t = 0; t < 60; ++t) {
+    const int a = rng.uniform_int(2);
+    env->step(a, result);
+    every_row.observe_online({obs, a, result});
+    fitting.observe_online({obs, a, result});
+    obs = (result.terminated || result.truncated) ? env->reset() : result.observation;
+  }
+  const auto all = every_row.metrics(), fit = fitting.metrics();
+  CHECK(test::metric(all, "step2_buffer") == 60);
+  // Step 1 and the costs are the same in both, so the same rows fitted.
+  const double fitted = test::metric(all, "step2_fitting_transitions");
+  CHECK(test::metric(fit, "step2_fitting_transitions") == fitted);
+  CHECK(test::metric(fit, "step2_buffer") == fitted);
+  CHECK(fitted > 0);
+  CHECK(fitted < 60);
 }
 
 TEST_CASE("a saved step 1 is reused by another run and must fit its options",

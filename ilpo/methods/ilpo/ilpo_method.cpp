@@ -42,6 +42,8 @@ void validate(const IlpoOptions& o) {
   check_positive(o.step2_batch_size >= 1, "step2_batch_size must be >= 1");
   check_positive(o.epsilon >= 0.0 && o.epsilon <= 1.0, "epsilon must lie in [0, 1]");
   check_positive(o.threads >= 1, "threads must be >= 1");
+  check_positive(o.outcome_memory || !o.remap_fitting_rows,
+                 "remap_fitting_rows needs outcome_memory, whose good-fit threshold it uses");
   for (const auto* adam : {&o.step1_adam, &o.step2_adam}) {
     check_positive(adam->lr > 0.0, "Adam lr must be positive");
     check_positive(
@@ -261,14 +263,18 @@ void IlpoMethod::observe_online(const OnlineTransition& t) {
     torch::NoGradGuard no_grad;  // labelling and the memory; the remap's update below has grads
     const torch::Tensor distances = latent_distances(*model_, s, s2, options_.label_distance);
     const int64_t z = distances.argmin(1).item<int64_t>();
-    if (memory_)
-      memory_->add(state_embeddings(*model_, s).data_ptr<float>(), t.action,
-                   latent_policy_fit(distances, latent_probabilities(*model_, s)).item<float>());
+    bool teaches_remap = true;
+    if (memory_) {
+      const float cost =
+          latent_policy_fit(distances, latent_probabilities(*model_, s)).item<float>();
+      memory_->add(state_embeddings(*model_, s).data_ptr<float>(), t.action, cost);
+      teaches_remap = !options_.remap_fitting_rows || cost <= memory_->good_cost();
+    }
     // Without act_online before (a caller feeding its own transitions), the row weighs 1.
     const double weight = options_.remap_importance_weights && t.action == last_action_
                               ? 1.0 / last_action_probability_
                               : 1.0;
-    learner_->add(model_->to_model_states(s), z, t.action, weight);
+    if (teaches_remap) learner_->add(model_->to_model_states(s), z, t.action, weight);
     last_action_ = -1;
   }
   if (const auto loss = learner_->update()) {
@@ -298,6 +304,8 @@ std::vector<Metric> IlpoMethod::metrics() const {
   m.push_back({"step1_val_policy_top_share", val_policy_top_share_.value_or(nan)});
   const int64_t rows = learner_ ? learner_->size() : 0;
   m.push_back({"step2_buffer", static_cast<double>(rows)});
+  m.push_back(
+      {"step2_fitting_transitions", memory_ ? static_cast<double>(memory_->fitting_rows()) : nan});
   m.push_back({"step2_updates", static_cast<double>(learner_ ? learner_->updates() : 0)});
   double loss = nan;
   if (!recent_losses_.empty()) {

@@ -96,6 +96,12 @@ struct IlpoOptions {
   /// parametric policy (acting, below) decides elsewhere. Needs validation demonstrations, which
   /// set its two thresholds.
   bool outcome_memory = false;
+  /// With the outcome memory: the remap learns only from transitions whose outcome fitted the
+  /// latent policy as well as a typical demonstration (the memory's good-fit threshold). Every
+  /// transition gets a closest latent, even one whose outcome no latent policy would choose (a
+  /// drift left in mid-air), and the remap generalises those rows to the states the memory has
+  /// not seen, where it alone decides (README, Figure 5).
+  bool remap_fitting_rows = false;
   /// The greedy action, while learning (the 1 - ε part) and when evaluated; saved with step 2.
   LatentActing acting = LatentActing::ArgmaxLatent;
 

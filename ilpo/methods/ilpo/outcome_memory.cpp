@@ -23,6 +23,11 @@ void OutcomeMemory::add(const float* embedding, int action, float cost) {
   costs_.push_back(cost);
 }
 
+int64_t OutcomeMemory::fitting_rows() const {
+  return std::count_if(costs_.begin(), costs_.end(),
+                       [this](float cost) { return cost <= good_cost_; });
+}
+
 int OutcomeMemory::choose(const float* embedding, const float* parametric_scores) const {
   std::vector<double> cost_sum(static_cast<size_t>(num_actions_), 0.0);
   std::vector<int64_t> tries(static_cast<size_t>(num_actions_), 0);

@@ -46,6 +46,8 @@ class OutcomeMemory {
   double radius() const { return radius_; }
   double good_cost() const { return good_cost_; }
   int64_t size() const { return static_cast<int64_t>(actions_.size()); }
+  /// Rows whose cost is at most good_cost(): transitions that fitted the latent policy.
+  int64_t fitting_rows() const;
   /// The rows, row-major: size() x embedding_size(), and size() actions and costs.
   const std::vector<float>& embeddings() const { return embeddings_; }
   const std::vector<int>& actions() const { return actions_; }
