@@ -90,14 +90,11 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
   try {
     if (c.method == "bc") methods::validate(c.bc);
     if (c.method == "bco") methods::validate(c.bco);
+    if (c.method == "ilpo") methods::validate(c.ilpo);
     if (c.method == "ilpo" && c.ilpo.outcome_memory && c.demos.validation_fraction <= 0.0)
       throw InputError(
           "ilpo.outcome_memory: needs validation demonstrations to set its thresholds, and "
           "demos.validation_fraction is 0");
-    if (c.method == "ilpo" && c.ilpo.remap_fitting_rows && !c.ilpo.outcome_memory)
-      throw InputError(
-          "ilpo.remap_fitting_rows: needs ilpo.outcome_memory: true, whose good-fit threshold "
-          "decides which transitions fitted");
   } catch (const InputError& e) {
     throw InputError(tree.source() + ": " + e.what());
   }

@@ -1,4 +1,4 @@
-# expect: ilpo.remap_fitting_rows: needs ilpo.outcome_memory
+# expect: remap_fitting_rows needs outcome_memory
 method: ilpo
 ilpo:
   remap_fitting_rows: true
