@@ -37,6 +37,12 @@ TEST_CASE("a known action that fitted well enough is taken over the parametric c
   const float scores[3] = {0.1f, 0.7f, 0.2f};
   m.add(kNearby, 2, 0.9f);
   CHECK(m.choose(kHere, scores) == 2);
+  // The threshold is inclusive: a cost equal to good_cost fits.
+  CHECK(m.fits(1.0));
+  CHECK_FALSE(m.fits(1.01));
+  m.add(kElsewhere, 0, 1.0f);
+  m.add(kElsewhere, 1, 1.5f);
+  CHECK(m.fitting_rows() == 2);
 }
 
 TEST_CASE("where every known action fitted badly the best-ranked untried one is tried",

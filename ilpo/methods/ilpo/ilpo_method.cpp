@@ -268,7 +268,7 @@ void IlpoMethod::observe_online(const OnlineTransition& t) {
       const float cost =
           latent_policy_fit(distances, latent_probabilities(*model_, s)).item<float>();
       memory_->add(state_embeddings(*model_, s).data_ptr<float>(), t.action, cost);
-      teaches_remap = !options_.remap_fitting_rows || cost <= memory_->good_cost();
+      teaches_remap = !options_.remap_fitting_rows || memory_->fits(cost);
     }
     // Without act_online before (a caller feeding its own transitions), the row weighs 1.
     const double weight = options_.remap_importance_weights && t.action == last_action_

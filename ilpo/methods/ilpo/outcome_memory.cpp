@@ -24,8 +24,7 @@ void OutcomeMemory::add(const float* embedding, int action, float cost) {
 }
 
 int64_t OutcomeMemory::fitting_rows() const {
-  return std::count_if(costs_.begin(), costs_.end(),
-                       [this](float cost) { return cost <= good_cost_; });
+  return std::count_if(costs_.begin(), costs_.end(), [this](float cost) { return fits(cost); });
 }
 
 int OutcomeMemory::choose(const float* embedding, const float* parametric_scores) const {
@@ -56,7 +55,7 @@ int OutcomeMemory::choose(const float* embedding, const float* parametric_scores
     if (best_known < 0 || mean < best_cost) best_known = a, best_cost = mean;
   }
   if (best_known < 0) return best_untried;  // nothing known here: the parametric policy's action
-  if (best_cost <= good_cost_ || best_untried < 0) return best_known;
+  if (fits(best_cost) || best_untried < 0) return best_known;
   return best_untried;
 }
 

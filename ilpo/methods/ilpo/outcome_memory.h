@@ -45,8 +45,10 @@ class OutcomeMemory {
   int64_t embedding_size() const { return embedding_size_; }
   double radius() const { return radius_; }
   double good_cost() const { return good_cost_; }
+  /// Whether an outcome of this cost fitted the latent policy as well as a typical demonstration.
+  bool fits(double cost) const { return cost <= good_cost_; }
   int64_t size() const { return static_cast<int64_t>(actions_.size()); }
-  /// Rows whose cost is at most good_cost(): transitions that fitted the latent policy.
+  /// Rows whose cost fits(): transitions that fitted the latent policy.
   int64_t fitting_rows() const;
   /// The rows, row-major: size() x embedding_size(), and size() actions and costs.
   const std::vector<float>& embeddings() const { return embeddings_; }
