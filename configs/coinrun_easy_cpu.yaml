@@ -1,11 +1,12 @@
 # ILPO on CoinRun (easy level 0) sized for this project's 2-core CPU machine: 64 x 64 (procgen's
 # native size; the conv stack has one stride-2 level fewer than at 128), the paper's |Z| = 5, but
-# 2,000 demonstration steps (~53 planner episodes of ~38 steps) and batch 32 for 15 epochs at
-# Adam lr 1e-3: 15 x 56 = 840 step-1 gradient steps. The paper's lr 2e-4 had thousands of steps;
-# with a few hundred it left G predicting "jump" or "not jump" only, so "right" from the spawn
-# got the same latent as "no-op" and the remap could not learn which one a latent meant (README,
-# Figure 5). One level with deterministic physics and greedy evaluation makes every evaluation
-# episode the same, so one episode per evaluation is all the information there is.
+# 8,000 demonstration steps (212 planner episodes of ~38 steps) and batch 32 for 5 epochs at
+# Adam lr 1e-3: 1,120 step-1 gradient steps, about 14 minutes here. The paper's lr 2e-4 had
+# thousands of steps; with a few hundred it left G predicting "jump" or "not jump" only, so
+# "right" from the spawn got the same latent as "no-op" and the remap could not learn which one
+# a latent meant (README, Figure 5). One level with deterministic physics and greedy evaluation
+# makes every evaluation episode the same, so one episode per evaluation is all the information
+# there is.
 #   build/ilpo run configs/coinrun_easy_cpu.yaml --out /tmp/coinrun-x      # ILPO, one seed
 #   build/ilpo run configs/coinrun_easy_cpu.yaml --set method=bco          # BCO
 #   build/ilpo sweep configs/paper/coinrun_cpu.yaml --jobs 2               # both, 5 seeds each
@@ -17,7 +18,10 @@ env:
   name: CoinRun
   params: {distribution_mode: easy, start_level: 0, num_levels: 1, resolution: 64}
 demos:
-  generate: {expert: planner, steps: 2000, noise: 0.25, seed: 0}
+  # 8,000 planner steps (212 episodes; the paper had 1,000). With 2,000 (and 15 epochs), step 2
+  # from two of five step-1 models stood still short of the coin at most evaluations (README,
+  # 2026-12-17).
+  generate: {expert: planner, steps: 8000, noise: 0.25, seed: 0}
 schedule:
   interactions: 1000
   eval_every: 100
@@ -30,7 +34,7 @@ ilpo:
   net: conv
   latent_actions: 5
   batch_size: 32
-  epochs: 15
+  epochs: 5  # 5 x 224 = 1,120 gradient steps on 7,179 training transitions
   lr: 1e-3
   # Act by the mixture Σ_z π(z|s) π_ξ(a|z,s), not by the likeliest latent alone: from the same
   # step-1 models it raised the 5-seed mean from 4 to 6 at 7 of 11 evaluations (README).

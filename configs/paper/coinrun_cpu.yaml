@@ -10,7 +10,10 @@ env:
   name: CoinRun
   params: {distribution_mode: easy, start_level: 0, num_levels: 1, resolution: 64}
 demos:
-  generate: {expert: planner, steps: 2000, noise: 0.25, seed: 0}
+  # 8,000 planner steps (212 episodes; the paper had 1,000). With 2,000 (and 15 epochs), step 2
+  # from two of five step-1 models stood still short of the coin at most evaluations (README,
+  # 2026-12-17).
+  generate: {expert: planner, steps: 8000, noise: 0.25, seed: 0}
 schedule:
   interactions: 1000
   eval_every: 100
@@ -23,7 +26,7 @@ ilpo:
   net: conv
   latent_actions: 5
   batch_size: 32
-  epochs: 15
+  epochs: 5  # 5 x 224 = 1,120 gradient steps on 7,179 training transitions
   lr: 1e-3
   # Act by the mixture Σ_z π(z|s) π_ξ(a|z,s), not by the likeliest latent alone: from the same
   # step-1 models it raised the 5-seed mean from 4 to 6 at 7 of 11 evaluations (README).
