@@ -4,7 +4,7 @@
 # Adam lr 1e-3: 1,120 step-1 gradient steps, about 14 minutes here. The paper's lr 2e-4 had
 # thousands of steps; with a few hundred it left G predicting "jump" or "not jump" only, so
 # "right" from the spawn got the same latent as "no-op" and the remap could not learn which one
-# a latent meant (README, Figure 5). One level with deterministic physics and greedy evaluation
+# a latent meant (docs/coinrun_log.md). One level with deterministic physics and greedy evaluation
 # makes every evaluation episode the same, so one episode per evaluation is all the information
 # there is.
 #   build/ilpo run configs/coinrun_easy_cpu.yaml --out /tmp/coinrun-x      # ILPO, one seed
@@ -19,8 +19,8 @@ env:
   params: {distribution_mode: easy, start_level: 0, num_levels: 1, resolution: 64}
 demos:
   # 8,000 planner steps (212 episodes; the paper had 1,000). With 2,000 (and 15 epochs), step 2
-  # from two of five step-1 models stood still short of the coin at most evaluations (README,
-  # 2026-12-17).
+  # from two of five step-1 models stood still short of the coin at most evaluations
+  # (docs/coinrun_log.md, 2026-12-17).
   generate: {expert: planner, steps: 8000, noise: 0.25, seed: 0}
 schedule:
   interactions: 1000
@@ -37,12 +37,13 @@ ilpo:
   epochs: 5  # 5 x 224 = 1,120 gradient steps on 7,179 training transitions
   lr: 1e-3
   # Act by the mixture Σ_z π(z|s) π_ξ(a|z,s), not by the likeliest latent alone: from the same
-  # step-1 models it raised the 5-seed mean from 4 to 6 at 7 of 11 evaluations (README).
+  # step-1 models it raised the 5-seed mean from 4 to 6 at 7 of 11 evaluations
+  # (docs/coinrun_log.md, 2026-12-15).
   act: marginal
   # Step 2 acts through a memory of how well each tried action's outcome fitted the latent policy
-  # at the states it has been in, and tries untried actions where none fitted: with it all 5 seeds
-  # reach the coin by 500 interactions, without it 2 or 3 never do (README). The memory does the
-  # exploring, so ε is 0.05 instead of 0.2.
+  # at the states it has been in, and tries untried actions where none fitted: with it, on
+  # 2026-12-15's 5 seeds, all reached the coin by 500 interactions, without it 2 or 3 never did
+  # (docs/coinrun_log.md). The memory does the exploring, so ε is 0.05 instead of 0.2.
   outcome_memory: true
   epsilon: 0.05
 bc:

@@ -11,8 +11,8 @@ env:
   params: {distribution_mode: easy, start_level: 0, num_levels: 1, resolution: 64}
 demos:
   # 8,000 planner steps (212 episodes; the paper had 1,000). With 2,000 (and 15 epochs), step 2
-  # from two of five step-1 models stood still short of the coin at most evaluations (README,
-  # 2026-12-17).
+  # from two of five step-1 models stood still short of the coin at most evaluations
+  # (docs/coinrun_log.md, 2026-12-17).
   generate: {expert: planner, steps: 8000, noise: 0.25, seed: 0}
 schedule:
   interactions: 1000
@@ -29,12 +29,13 @@ ilpo:
   epochs: 5  # 5 x 224 = 1,120 gradient steps on 7,179 training transitions
   lr: 1e-3
   # Act by the mixture Σ_z π(z|s) π_ξ(a|z,s), not by the likeliest latent alone: from the same
-  # step-1 models it raised the 5-seed mean from 4 to 6 at 7 of 11 evaluations (README).
+  # step-1 models it raised the 5-seed mean from 4 to 6 at 7 of 11 evaluations
+  # (docs/coinrun_log.md, 2026-12-15).
   act: marginal
   # Step 2 acts through a memory of how well each tried action's outcome fitted the latent policy
-  # at the states it has been in, and tries untried actions where none fitted: with it all 5 seeds
-  # reach the coin by 500 interactions, without it 2 or 3 never do (README). The memory does the
-  # exploring, so ε is 0.05 instead of 0.2.
+  # at the states it has been in, and tries untried actions where none fitted: with it, on
+  # 2026-12-15's 5 seeds, all reached the coin by 500 interactions, without it 2 or 3 never did
+  # (docs/coinrun_log.md). The memory does the exploring, so ε is 0.05 instead of 0.2.
   outcome_memory: true
   epsilon: 0.05
 bc:
