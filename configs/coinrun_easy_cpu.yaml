@@ -46,6 +46,12 @@ ilpo:
   # (docs/coinrun_log.md). The memory does the exploring, so ε is 0.05 instead of 0.2.
   outcome_memory: true
   epsilon: 0.05
+  # A training episode ends right after a transition that did not fit the latent policy while
+  # the state still has untried actions; the next one walks back there through the actions that
+  # fitted and tries another. From the same ten step-1 models and step-2 seeds 0-9, the coin at
+  # 98 of 110 evaluations, against 56 without (docs/coinrun_log.md, 2026-12-17). Resets cost no
+  # interaction, as with train_episode_steps above.
+  reset_on_misfit: true
 bc:
   normalize: false  # images are already scaled to [0, 1]
 bco:

@@ -119,6 +119,9 @@ const std::vector<ConfigKey>& config_schema() {
       {"ilpo.remap_fitting_rows", T::Bool, "false",
        "step 2 with ilpo.outcome_memory: the remap learns only from transitions whose outcome "
        "fitted the latent policy as well as a typical demonstration"},
+      {"ilpo.reset_on_misfit", T::Bool, "false",
+       "step 2 with ilpo.outcome_memory: end the training episode after a transition that did not "
+       "fit the latent policy at a state with actions still untried (resets are free)"},
       {"ilpo.act",
        T::Choice,
        "argmax_latent",

@@ -57,6 +57,7 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
   o.remap_importance_weights = tree.get_bool("ilpo.remap_importance_weights");
   o.outcome_memory = tree.get_bool("ilpo.outcome_memory");
   o.remap_fitting_rows = tree.get_bool("ilpo.remap_fitting_rows");
+  o.reset_on_misfit = tree.get_bool("ilpo.reset_on_misfit");
   o.acting = methods::parse_latent_acting(tree.get_string("ilpo.act"));
   o.label_distance = methods::parse_label_distance(tree.get_string("ilpo.label_distance"));
   o.threads = c.threads;

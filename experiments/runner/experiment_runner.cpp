@@ -139,6 +139,8 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
         train_env->elapsed_steps() >= config.schedule.train_episode_steps && !result.terminated)
       result.truncated = true;
     method->observe_online({observation, action, result});
+    // After observe_online, which must see the env's own ending, not the method's request.
+    if (method->ends_training_episode()) result.truncated = true;
     if (result.terminated || result.truncated) {
       ++train_episodes;
       train_env->reset(std::nullopt, observation);

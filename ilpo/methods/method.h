@@ -45,6 +45,11 @@ class Method {
   /// Feedback for the action just taken.
   virtual void observe_online(const OnlineTransition& transition) = 0;
 
+  /// Whether the method asks to end the training episode after the transition it just observed
+  /// (IlpoOptions::reset_on_misfit). The runner resets the environment as at a truncation; the
+  /// reset costs no interaction.
+  virtual bool ends_training_episode() const { return false; }
+
   /// Greedy actions for every copy of `envs` (evaluation), written into `actions`.
   virtual void act_greedy(envs::VectorEnv& envs, std::vector<int>& actions) = 0;
 

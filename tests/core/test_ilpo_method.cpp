@@ -1,4 +1,5 @@
 // IlpoMethod through the Method interface: options, exploration, checkpoints, metrics.
+#include <cmath>
 #include <filesystem>
 
 #include <torch/torch.h>
@@ -47,6 +48,8 @@ TEST_CASE("IlpoMethod rejects bad options and unreadable observation spaces", "[
   CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.latent_actions = -1; }), spec, {}),
                   InputError);
   CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.remap_fitting_rows = true; }), spec, {}),
+                  InputError);
+  CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.reset_on_misfit = true; }), spec, {}),
                   InputError);
   auto image = spec;
   image.observation_space.dtype = envs::ObsDtype::UInt8;
@@ -158,6 +161,47 @@ TEST_CASE("with remap_fitting_rows the remap learns only from the transitions th
   CHECK(test::metric(fit, "step2_buffer") == fitted);
   CHECK(fitted > 0);
   CHECK(fitted < 60);
+}
+
+TEST_CASE("reset_on_misfit ends the episode after a misfit while an action is untried",
+          "[ilpo][method]") {
+  auto env = envs::make_env("CartPole-v1");
+  methods::IlpoOptions o = quick_ilpo_options();
+  o.outcome_memory = true;
+  methods::IlpoMethod plain(o, env->spec(), ilpo_split());
+  o.reset_on_misfit = true;
+  methods::IlpoMethod resetting(o, env->spec(), ilpo_split());
+  plain.train_offline();
+  resetting.train_offline();
+  // The same transitions to both; one action at one state, then the other action there.
+  envs::Observation obs = env->reset(11);
+  envs::StepResult result;
+  envs::Rng rng(5);
+  int requests = 0, misfits = 0;
+  for (int t = 0; t < 60; ++t) {
+    const int a = rng.uniform_int(2);
+    env->step(a, result);
+    const double fitted_before = test::metric(resetting.metrics(), "step2_fitting_transitions");
+    plain.observe_online({obs, a, result});
+    resetting.observe_online({obs, a, result});
+    const bool misfit =
+        test::metric(resetting.metrics(), "step2_fitting_transitions") == fitted_before;
+    misfits += misfit;
+    CHECK_FALSE(plain.ends_training_episode());
+    if (resetting.ends_training_episode()) {
+      ++requests;
+      CHECK(misfit);  // a transition that fitted never ends the episode
+      // Once the other action has been tried at the same state, a misfit there no longer does.
+      resetting.observe_online({obs, 1 - a, result});
+      resetting.observe_online({obs, a, result});
+      CHECK_FALSE(resetting.ends_training_episode());
+    }
+    obs = (result.terminated || result.truncated) ? env->reset() : result.observation;
+  }
+  CHECK(requests > 0);
+  CHECK(requests <= misfits);
+  CHECK(test::metric(resetting.metrics(), "step2_misfit_resets") == requests);
+  CHECK(std::isnan(test::metric(plain.metrics(), "step2_misfit_resets")));
 }
 
 TEST_CASE("a saved step 1 is reused by another run and must fit its options",

@@ -69,6 +69,18 @@ TEST_CASE("an action's repeated outcomes are averaged", "[ilpo][memory]") {
   CHECK(m.size() == 3);
 }
 
+TEST_CASE("an action counts as tried only within the radius", "[ilpo][memory]") {
+  OutcomeMemory m = small_memory();
+  CHECK(m.has_untried(kHere));
+  m.add(kHere, 0, 5.0f);
+  m.add(kNearby, 1, 0.2f);
+  m.add(kElsewhere, 2, 5.0f);  // too far from kHere to count there
+  CHECK(m.has_untried(kHere));
+  m.add(kNearby, 2, 5.0f);
+  CHECK_FALSE(m.has_untried(kHere));
+  CHECK(m.has_untried(kElsewhere));
+}
+
 TEST_CASE("the memory rejects actions it does not have and bad thresholds", "[ilpo][memory]") {
   OutcomeMemory m = small_memory();
   CHECK_THROWS_AS(m.add(kHere, 3, 0.0f), std::out_of_range);

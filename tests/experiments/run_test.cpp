@@ -102,6 +102,38 @@ TEST_CASE("shorter training episodes and the outcome memory reach the run and it
   CHECK_THAT(bad.output, !Catch::Contains("epoch 1/1"));
 }
 
+TEST_CASE("the runner ends a training episode when reset_on_misfit asks", "[run][cli]") {
+  TempDir dir("reset");
+  const std::string out = dir.str() + "/out";
+  // As above, 100 interactions in 5-step episodes are 20 episodes; each reset shortens one.
+  const auto r = run_ilpo(
+      "run --set ilpo.epochs=1 --set demos.generate.steps=2000 --set demos.cache_dir=" + dir.str() +
+      "/demos --set schedule.interactions=100 --set schedule.train_episode_steps=5 --set "
+      "ilpo.outcome_memory=true --set ilpo.reset_on_misfit=true --set schedule.eval_episodes=2 "
+      "--out " +
+      out);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const std::string key = "online-phase episodes ended: ";
+  const auto at = r.output.find(key);
+  REQUIRE(at != std::string::npos);
+  const int episodes = std::stoi(r.output.substr(at + key.size()));
+  // The final row's step2_misfit_resets column.
+  const auto curve = read_lines(out + "/curves.csv");
+  std::vector<std::string> header, last;
+  for (const auto* row : {&curve.front(), &curve.back()}) {
+    std::stringstream cells(*row);
+    auto& into = row == &curve.front() ? header : last;
+    for (std::string cell; std::getline(cells, cell, ',');) into.push_back(cell);
+  }
+  const auto column = std::find(header.begin(), header.end(), "step2_misfit_resets");
+  REQUIRE(column != header.end());
+  const int resets = std::stoi(last.at(static_cast<size_t>(column - header.begin())));
+  CHECK(resets > 0);
+  CHECK(episodes > 20);
+  CHECK(episodes <= 20 + resets);
+}
+
 TEST_CASE("an env without the named expert gets no score and no expert claim", "[run][cli]") {
   TempDir dir("noexpert");
   const auto r = run_ilpo(

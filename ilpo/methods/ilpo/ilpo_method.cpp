@@ -44,6 +44,8 @@ void validate(const IlpoOptions& o) {
   check_positive(o.threads >= 1, "threads must be >= 1");
   check_positive(o.outcome_memory || !o.remap_fitting_rows,
                  "remap_fitting_rows needs outcome_memory, whose good-fit threshold it uses");
+  check_positive(o.outcome_memory || !o.reset_on_misfit,
+                 "reset_on_misfit needs outcome_memory, whose fit and untried actions it uses");
   for (const auto* adam : {&o.step1_adam, &o.step2_adam}) {
     check_positive(adam->lr > 0.0, "Adam lr must be positive");
     check_positive(
@@ -267,8 +269,12 @@ void IlpoMethod::observe_online(const OnlineTransition& t) {
     if (memory_) {
       const float cost =
           latent_policy_fit(distances, latent_probabilities(*model_, s)).item<float>();
-      memory_->add(state_embeddings(*model_, s).data_ptr<float>(), t.action, cost);
+      const torch::Tensor embedding = state_embeddings(*model_, s);
+      memory_->add(embedding.data_ptr<float>(), t.action, cost);
       teaches_remap = !options_.remap_fitting_rows || memory_->fits(cost);
+      ends_episode_ = options_.reset_on_misfit && !memory_->fits(cost) &&
+                      memory_->has_untried(embedding.data_ptr<float>());
+      if (ends_episode_) ++misfit_resets_;
     }
     // Without act_online before (a caller feeding its own transitions), the row weighs 1.
     const double weight = options_.remap_importance_weights && t.action == last_action_
@@ -306,6 +312,8 @@ std::vector<Metric> IlpoMethod::metrics() const {
   m.push_back({"step2_buffer", static_cast<double>(rows)});
   m.push_back(
       {"step2_fitting_transitions", memory_ ? static_cast<double>(memory_->fitting_rows()) : nan});
+  m.push_back({"step2_misfit_resets",
+               options_.reset_on_misfit ? static_cast<double>(misfit_resets_) : nan});
   m.push_back({"step2_updates", static_cast<double>(learner_ ? learner_->updates() : 0)});
   double loss = nan;
   if (!recent_losses_.empty()) {

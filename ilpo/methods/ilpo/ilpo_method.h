@@ -44,6 +44,9 @@ class IlpoMethod : public Method {
   /// `transition.result.observation` must be the state the action led to (the terminal state
   /// when the episode ended), not the first state of the next episode.
   void observe_online(const OnlineTransition& transition) override;
+  /// With options.reset_on_misfit: whether the transition just observed did not fit while an
+  /// action is untried at its state.
+  bool ends_training_episode() const override { return ends_episode_; }
   void act_greedy(envs::VectorEnv& envs, std::vector<int>& actions) override;
   std::vector<Metric> metrics() const override;
 
@@ -99,6 +102,8 @@ class IlpoMethod : public Method {
   /// observe_online's row weight with remap_importance_weights.
   double last_action_probability_ = 1.0;
   int last_action_ = -1;
+  bool ends_episode_ = false;  ///< ends_training_episode(), set by observe_online
+  int64_t misfit_resets_ = 0;  ///< transitions after which reset_on_misfit ended the episode
   Step1EpochCallback epoch_callback_;
   std::vector<Step1EpochStats> step1_history_;
   Step1Summary step1_summary_;

@@ -102,6 +102,14 @@ struct IlpoOptions {
   /// drift left in mid-air), and the remap generalises those rows to the states the memory has
   /// not seen, where it alone decides (README, Figure 5).
   bool remap_fitting_rows = false;
+  /// With the outcome memory: ask the runner to end the training episode right after a
+  /// transition that did not fit (its cost above the good-fit threshold) at a state where some
+  /// action is still untried there. The next episode takes the known actions that fitted back to
+  /// that state and tries the next untried one, instead of spending the rest of the episode
+  /// wherever the misfit led (CoinRun: a jump that lands short leaves the agent in states no
+  /// demonstration visits). A reset costs no interaction, as with schedule.train_episode_steps:
+  /// it assumes the environment can be restarted at will.
+  bool reset_on_misfit = false;
   /// The greedy action, while learning (the 1 - ε part) and when evaluated; saved with step 2.
   LatentActing acting = LatentActing::ArgmaxLatent;
 

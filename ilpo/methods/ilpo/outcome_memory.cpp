@@ -27,9 +27,9 @@ int64_t OutcomeMemory::fitting_rows() const {
   return std::count_if(costs_.begin(), costs_.end(), [this](float cost) { return fits(cost); });
 }
 
-int OutcomeMemory::choose(const float* embedding, const float* parametric_scores) const {
-  std::vector<double> cost_sum(static_cast<size_t>(num_actions_), 0.0);
-  std::vector<int64_t> tries(static_cast<size_t>(num_actions_), 0);
+OutcomeMemory::Neighbourhood OutcomeMemory::neighbourhood(const float* embedding) const {
+  Neighbourhood n{std::vector<double>(static_cast<size_t>(num_actions_), 0.0),
+                  std::vector<int64_t>(static_cast<size_t>(num_actions_), 0)};
   for (size_t row = 0; row < actions_.size(); ++row) {
     const float* e = embeddings_.data() + static_cast<int64_t>(row) * embedding_size_;
     double d = 0.0;
@@ -39,19 +39,29 @@ int OutcomeMemory::choose(const float* embedding, const float* parametric_scores
     }
     if (d > radius_) continue;
     const auto a = static_cast<size_t>(actions_[row]);
-    cost_sum[a] += costs_[row];
-    ++tries[a];
+    n.cost_sum[a] += costs_[row];
+    ++n.tries[a];
   }
+  return n;
+}
+
+bool OutcomeMemory::has_untried(const float* embedding) const {
+  const std::vector<int64_t> tries = neighbourhood(embedding).tries;
+  return std::find(tries.begin(), tries.end(), 0) != tries.end();
+}
+
+int OutcomeMemory::choose(const float* embedding, const float* parametric_scores) const {
+  const Neighbourhood n = neighbourhood(embedding);
   int best_known = -1, best_untried = -1;
   double best_cost = 0.0;
   for (int a = 0; a < num_actions_; ++a) {
     const auto i = static_cast<size_t>(a);
-    if (tries[i] == 0) {
+    if (n.tries[i] == 0) {
       if (best_untried < 0 || parametric_scores[a] > parametric_scores[best_untried])
         best_untried = a;
       continue;
     }
-    const double mean = cost_sum[i] / static_cast<double>(tries[i]);
+    const double mean = n.cost_sum[i] / static_cast<double>(n.tries[i]);
     if (best_known < 0 || mean < best_cost) best_known = a, best_cost = mean;
   }
   if (best_known < 0) return best_untried;  // nothing known here: the parametric policy's action

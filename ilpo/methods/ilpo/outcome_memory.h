@@ -41,6 +41,9 @@ class OutcomeMemory {
   /// action (higher is better).
   int choose(const float* embedding, const float* parametric_scores) const;
 
+  /// Whether some action has not been tried within `radius` of the state with this embedding.
+  bool has_untried(const float* embedding) const;
+
   int num_actions() const { return num_actions_; }
   int64_t embedding_size() const { return embedding_size_; }
   double radius() const { return radius_; }
@@ -56,6 +59,13 @@ class OutcomeMemory {
   const std::vector<float>& costs() const { return costs_; }
 
  private:
+  /// Per action, the summed cost and the number of rows within `radius` of an embedding.
+  struct Neighbourhood {
+    std::vector<double> cost_sum;
+    std::vector<int64_t> tries;
+  };
+  Neighbourhood neighbourhood(const float* embedding) const;
+
   int num_actions_;
   int64_t embedding_size_;
   double radius_, good_cost_;
