@@ -10,23 +10,7 @@
 # 64 x 64 step): a day or more on this project's 2-core CPU, minutes on a GPU (`device: auto`). It must
 # stream its minibatches from the dataset file: 37,000 decoded 128 x 128 pairs are 14.5 GB.
 # configs/coinrun_easy_cpu.yaml is the CPU-sized variant (of the easy level).
+base: coinrun_easy.yaml  # the same sizes; only the level's mode differs
 name: coinrun_hard
-method: ilpo
-seeds: 1
-device: auto
-threads: 2
 env:
-  name: CoinRun
-  params: {distribution_mode: hard, start_level: 0, num_levels: 1, resolution: 128}
-demos:
-  generate: {expert: planner, steps: 37000, noise: 0.25, seed: 0}
-schedule: {interactions: 1000, eval_every: 50, eval_episodes: 10}
-ilpo:
-  net: conv
-  latent_actions: 5
-  batch_size: 100
-  epochs: 10
-bc:
-  normalize: false  # images are already scaled to [0, 1]
-bco:
-  normalize: false
+  params: {distribution_mode: hard}

@@ -1,4 +1,5 @@
-// `ilpo run CONFIG.yaml [--set key=value ...] [--out DIR]` and `ilpo config describe`.
+// `ilpo run CONFIG.yaml [--set key=value ...] [--out DIR]`, `ilpo config describe` and
+// `ilpo config show CONFIG.yaml [--set key=value ...]`.
 // `ilpo run` exits with 0 when every seed finished, 2 for bad input or output that cannot be
 // written, 3 when a method diverged, 130 / 143 after SIGINT / SIGTERM (the run resumes when the
 // same command is run again) and 1 for anything else; run.json in the results directory says
@@ -64,6 +65,21 @@ void run(const RunArgs& args) {
   std::printf("curves: %s/curves.csv\n", out.c_str());
 }
 
+/// The config as a run would resolve it (bases, overrides and defaults), and its sweep block.
+void show(const RunArgs& args) {
+  config::ConfigTree tree =
+      config::ConfigTree::load_file(args.config_path, config::SweepBlock::Extract);
+  for (const auto& assignment : args.overrides) tree.apply_override(assignment);
+  config::to_experiment_config(tree, std::filesystem::path(args.config_path).stem().string());
+  std::fputs(tree.to_yaml().c_str(), stdout);
+  if (!tree.sweep_block().IsNull()) {
+    YAML::Emitter out;
+    out << YAML::BeginMap << YAML::Key << "sweep" << YAML::Value << tree.sweep_block()
+        << YAML::EndMap;
+    std::printf("%s\n", out.c_str());
+  }
+}
+
 }  // namespace
 
 void add_run_command(CLI::App& app) {
@@ -85,6 +101,12 @@ void add_run_command(CLI::App& app) {
   describe->add_flag("--markdown", *markdown, "as the Markdown table of docs/config.md");
   describe->callback(
       [markdown] { std::fputs(config::describe_schema(*markdown).c_str(), stdout); });
+  auto shown = std::make_shared<RunArgs>();
+  auto* show_cmd = config_cmd->add_subcommand(
+      "show", "print a config as a run resolves it: its bases, --set overrides and defaults");
+  show_cmd->add_option("config", shown->config_path, "YAML experiment config")->required();
+  show_cmd->add_option("--set", shown->overrides, "override a key, as for ilpo run");
+  show_cmd->callback([shown] { show(*shown); });
 }
 
 }  // namespace ilpo::cli

@@ -1,6 +1,8 @@
 #include "experiments/config/config_tree.h"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -21,6 +23,21 @@ std::string scalar_text(const YAML::Node& node) {
   if (node.IsSequence()) return "a list";
   if (node.IsMap()) return "a map";
   return "null";
+}
+
+// The node of `key` itself in a map (its value's node has the value's line, not the key's).
+YAML::Node key_node(const YAML::Node& map, const std::string& key) {
+  for (const auto& item : map)
+    if (item.first.Scalar() == key) return item.first;
+  return {};
+}
+
+std::string read_text(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw InputError(what);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 bool is_prefix_of_some_key(const std::string& prefix) {
@@ -47,17 +64,40 @@ ConfigTree::ConfigTree() : source_("<defaults>") {
 }
 
 ConfigTree ConfigTree::load_file(const std::string& path, SweepBlock sweep) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open config file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return load_string(text.str(), path, sweep);
+  return load(read_text(path, path + ": cannot open config file"), path, sweep, {});
 }
 
 ConfigTree ConfigTree::load_string(const std::string& yaml_text, const std::string& source,
                                    SweepBlock sweep) {
-  ConfigTree tree;
-  tree.source_ = source;
+  return load(yaml_text, source, sweep, {});
+}
+
+ConfigTree ConfigTree::load_base(const YAML::Node& root, const std::string& source,
+                                 std::vector<std::string> includers) {
+  const YAML::Node base = root["base"];
+  const std::string head = where(source, key_node(root, "base")) + ": key 'base': ";
+  if (!base.IsScalar() || base.Scalar().empty())
+    throw InputError(head + "expected the path of a config file, got " + scalar_text(base));
+  namespace fs = std::filesystem;
+  fs::path path(base.Scalar());
+  if (path.is_relative()) path = fs::path(source).parent_path() / path;
+  includers.push_back(fs::weakly_canonical(fs::absolute(source)).string());
+  const std::string canonical = fs::weakly_canonical(fs::absolute(path)).string();
+  if (std::find(includers.begin(), includers.end(), canonical) != includers.end())
+    throw InputError(head + path.string() + " is already being read (a cycle of bases)");
+  ConfigTree tree =
+      load(read_text(path.string(), head + "cannot open config file " + path.string()),
+           path.string(), SweepBlock::Extract, includers);
+  if (!tree.sweep_block_.IsNull())
+    throw InputError(head + path.string() + " holds a sweep block; a base must be a plain config");
+  tree.values_.erase("name");  // not inherited: the derived file names its own runs
+  tree.values_.emplace("name", YAML::Load(find_key("name")->default_yaml));
+  tree.has_base_ = true;
+  return tree;
+}
+
+ConfigTree ConfigTree::load(const std::string& yaml_text, const std::string& source,
+                            SweepBlock sweep, std::vector<std::string> includers) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -65,14 +105,18 @@ ConfigTree ConfigTree::load_string(const std::string& yaml_text, const std::stri
     throw InputError(source + ":" + std::to_string(e.mark.line + 1) +
                      ": YAML syntax error: " + e.msg);
   }
-  if (root.IsNull()) return tree;  // an empty file: all defaults
+  if (root.IsNull()) {  // an empty file: all defaults
+    ConfigTree tree;
+    tree.source_ = source;
+    return tree;
+  }
   if (!root.IsMap()) throw InputError(source + ": expected a map of config keys at the top level");
+  ConfigTree tree = root["base"] ? load_base(root, source, std::move(includers)) : ConfigTree();
+  tree.source_ = source;
+  root.remove("base");
   if (const YAML::Node block = root["sweep"]) {
     if (sweep == SweepBlock::Reject) {
-      YAML::Node key_node;
-      for (const auto& item : root)
-        if (item.first.Scalar() == "sweep") key_node = item.first;
-      throw InputError(where(source, key_node) +
+      throw InputError(where(source, key_node(root, "sweep")) +
                        ": this config holds a sweep block: run it with `ilpo sweep " + source +
                        "` (or remove the block to run the base config)");
     }
@@ -88,7 +132,11 @@ void ConfigTree::walk(const YAML::Node& node, const std::string& prefix) {
     const std::string name = item.first.Scalar();
     const std::string key = prefix.empty() ? name : prefix + "." + name;
     const ConfigKey* schema_key = find_key(key);
-    if (schema_key) {
+    if (schema_key && schema_key->type == KeyType::StringMap && has_base_ && item.second.IsMap()) {
+      // Over a base, a map's entries override the base's one by one, as --set KEY.NAME does.
+      for (const auto& entry : item.second)
+        apply_value(key + "." + entry.first.Scalar(), entry.second, where(source_, entry.first));
+    } else if (schema_key) {
       set(key, item.second, where(source_, item.first));
     } else if (is_prefix_of_some_key(key)) {
       if (!item.second.IsMap())

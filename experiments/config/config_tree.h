@@ -7,6 +7,11 @@
 /// key: loading with SweepBlock::Reject (what `ilpo run` does) refuses a config that holds one,
 /// so a sweep is never silently run as its base config; SweepBlock::Extract keeps the block aside,
 /// unvalidated, for `ilpo sweep`.
+///
+/// A top-level `base: FILE` (relative to the including file) is not a key either: the file is
+/// read first and this one's keys override it; `env.params` entries merge one by one, and the
+/// base's `name` is not inherited (a derived file names its own runs). A base may have a base of
+/// its own, but not a sweep block.
 
 #include <yaml-cpp/yaml.h>
 
@@ -52,12 +57,18 @@ class ConfigTree {
   const YAML::Node& sweep_block() const { return sweep_block_; }
 
  private:
+  /// `includers`: the files whose `base:` chain led here, outermost first (to refuse a cycle).
+  static ConfigTree load(const std::string& yaml_text, const std::string& source, SweepBlock sweep,
+                         std::vector<std::string> includers);
+  static ConfigTree load_base(const YAML::Node& root, const std::string& source,
+                              std::vector<std::string> includers);
   void set(const std::string& key, const YAML::Node& value, const std::string& where);
   void walk(const YAML::Node& node, const std::string& prefix);
   const YAML::Node& value(const std::string& key) const;
 
   std::string source_;
   std::map<std::string, YAML::Node> values_;
+  bool has_base_ = false;  ///< walk merges env.params over the base's instead of replacing it
   YAML::Node sweep_block_;
 };
 

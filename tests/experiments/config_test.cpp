@@ -70,6 +70,94 @@ TEST_CASE("bad configs give one line naming the file, the key and what was expec
   CHECK_THROWS_WITH(tree.apply_override("seeds"), Catch::Contains("expected key=value"));
 }
 
+TEST_CASE("a config may start from a base file and override it", "[config]") {
+  TempDir dir("base");
+  std::filesystem::create_directories(dir.path / "paper");
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir.path / name) << text;
+    return (dir.path / name).string();
+  };
+  write("root.yaml", "name: root\nilpo: {epochs: 7, lr: 0.5}\n");
+  write("easy.yaml",
+        "base: root.yaml\nname: easy\nseeds: 3\nenv:\n  name: CoinRun\n"
+        "  params: {distribution_mode: easy, resolution: 64}\nilpo: {epochs: 5}\n");
+  const std::string paper =
+      write("paper/derived.yaml",
+            "base: ../easy.yaml\nenv: {params: {resolution: 128}}\nsweep: {seeds: 2}\n");
+  const ConfigTree tree = ConfigTree::load_file(paper, ilpo::config::SweepBlock::Extract);
+  CHECK(tree.get_int("ilpo.epochs") == 5);   // the nearer base wins
+  CHECK(tree.get_double("ilpo.lr") == 0.5);  // the base's base still counts
+  CHECK(tree.get_seeds("seeds").size() == 3);
+  CHECK(tree.get_string("name").empty());          // not inherited: named after the file
+  const auto params = tree.get_map("env.params");  // entries merge, one by one
+  CHECK(params.at("distribution_mode") == "easy");
+  CHECK(params.at("resolution") == "128");
+  CHECK(tree.sweep_block()["seeds"].as<int>() == 2);
+  CHECK(tree.source() == paper);
+
+  const auto error_of = [&](const std::string& name, const std::string& text) {
+    try {
+      ConfigTree::load_file(write(name, text));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(error_of("missing.yaml", "seeds: 2\nbase: nowhere.yaml\n"),
+             Catch::Contains("missing.yaml:2: key 'base'") &&
+                 Catch::Contains("cannot open config file") && Catch::Contains("nowhere.yaml"));
+  CHECK_THAT(error_of("list.yaml", "base: [a.yaml]\n"),
+             Catch::Contains("list.yaml:1: key 'base'") && Catch::Contains("expected the path"));
+  write("b.yaml", "base: a.yaml\n");
+  CHECK_THAT(error_of("a.yaml", "base: b.yaml\n"),
+             Catch::Contains("b.yaml:1: key 'base'") && Catch::Contains("a cycle of bases"));
+  // An error inside a base names the base and its line.
+  write("bad_base.yaml", "seeds: 1\nilpo: {epochs: many}\n");
+  CHECK_THAT(error_of("uses_bad.yaml", "base: bad_base.yaml\n"),
+             Catch::Contains("bad_base.yaml:2: key 'ilpo.epochs'"));
+  CHECK_THAT(
+      error_of("uses_sweep.yaml", "base: paper/derived.yaml\n"),
+      Catch::Contains("uses_sweep.yaml:1: key 'base'") && Catch::Contains("holds a sweep block"));
+}
+
+TEST_CASE("ilpo config show prints a config resolved through its base", "[config][cli]") {
+  const auto r =
+      run_ilpo("config show " + data_file("../../configs/coinrun_hard.yaml") + " --set seeds=2");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, Catch::Contains("distribution_mode: hard") &&
+                           Catch::Contains("resolution: 128") && Catch::Contains("epochs: 10") &&
+                           Catch::Contains("seeds: 2") && Catch::Contains("name: coinrun_hard"));
+  const auto sweep = run_ilpo("config show " + data_file("../../configs/paper/coinrun_cpu.yaml"));
+  CHECK(sweep.status == 0);
+  CHECK_THAT(sweep.output, Catch::Contains("reset_on_misfit: true") && Catch::Contains("sweep:"));
+  const auto bad = run_ilpo("config show " + data_file("../../configs/coinrun_hard.yaml") +
+                            " --set ilpo.epochz=2");
+  CHECK(bad.status == 2);
+  CHECK_THAT(bad.output, Catch::Contains("did you mean 'ilpo.epochs'"));
+}
+
+TEST_CASE("every shipped config loads and validates", "[config]") {
+  const std::filesystem::path configs = data_file("../../configs");
+  int loaded = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(configs)) {
+    if (entry.path().extension() != ".yaml") continue;
+    INFO(entry.path().string());
+    const ConfigTree tree =
+        ConfigTree::load_file(entry.path().string(), ilpo::config::SweepBlock::Extract);
+    CHECK_NOTHROW(ilpo::config::to_experiment_config(tree, entry.path().stem().string()));
+    ++loaded;
+  }
+  CHECK(loaded >= 10);
+  // The paper's CPU-sized CoinRun sweep is the CPU config plus its sweep block.
+  const ConfigTree cpu = ConfigTree::load_file((configs / "coinrun_easy_cpu.yaml").string());
+  const ConfigTree paper = ConfigTree::load_file((configs / "paper/coinrun_cpu.yaml").string(),
+                                                 ilpo::config::SweepBlock::Extract);
+  CHECK(paper.get_bool("ilpo.reset_on_misfit") == cpu.get_bool("ilpo.reset_on_misfit"));
+  CHECK(paper.get_map("env.params") == cpu.get_map("env.params"));
+  CHECK_FALSE(paper.sweep_block().IsNull());
+}
+
 TEST_CASE("ilpo run rejects a bad config with exit 2 and writes nothing", "[config][cli]") {
   TempDir dir("badconfig");
   const std::string config = dir.str() + "/bad.yaml";

@@ -1,0 +1,3 @@
+# expect: key 'base': cannot open config file
+base: no_such_base.yaml
+method: ilpo
