@@ -21,8 +21,9 @@ std::string tiny_run(const TempDir& dir, const std::string& name, const std::str
   const CommandResult r =
       run_ilpo("run " + config + " --set seeds=1 --set threads=1 --set demos.path=" + dataset +
                " --set ilpo.epochs=1 --set ilpo.batch_size=8 --set schedule.interactions=2 " +
-               // 40 steps leave no validation episode, which the outcome memory needs.
-               "--set ilpo.outcome_memory=false " +
+               // 40 steps leave no validation episode, which the outcome memory (and so the
+               // reset on a misfit) needs.
+               "--set ilpo.outcome_memory=false --set ilpo.reset_on_misfit=false " +
                "--set schedule.eval_every=2 --set schedule.eval_episodes=1 --out " + out);
   INFO(r.output);
   REQUIRE(r.status == 0);
