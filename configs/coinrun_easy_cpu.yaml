@@ -48,8 +48,9 @@ ilpo:
   epsilon: 0.05
   # A training episode ends right after a transition that did not fit the latent policy while
   # the state still has untried actions; the next one walks back there through the actions that
-  # fitted and tries another. From the same ten step-1 models and step-2 seeds 0-9, the coin at
-  # 98 of 110 evaluations, against 56 without (docs/coinrun_log.md, 2026-12-17). Resets cost no
+  # fitted and tries another. Over 22 held-out runs (new step-2 seeds and six new step-1
+  # models), the coin at 199 of 242 evaluations and above BCO at every one; without the reset,
+  # models 0-9 reached it at 109 of 220 (README; docs/coinrun_log.md, 2026-12-17). Resets cost no
   # interaction, as with train_episode_steps above.
   reset_on_misfit: true
 bc:
