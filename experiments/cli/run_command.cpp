@@ -30,15 +30,26 @@ struct RunArgs {
 /// `ilpo run`'s exit status when a method diverged (a NaN or infinite loss or return).
 constexpr int kDivergedExitStatus = 3;
 
-void run(const RunArgs& args) {
+/// The config file (or the built-in defaults) with its bases and --set overrides applied.
+config::ConfigTree resolve_tree(const RunArgs& args, config::SweepBlock sweep) {
   config::ConfigTree tree = args.config_path.empty()
                                 ? config::ConfigTree()
-                                : config::ConfigTree::load_file(args.config_path);
+                                : config::ConfigTree::load_file(args.config_path, sweep);
   for (const auto& assignment : args.overrides) tree.apply_override(assignment);
+  return tree;
+}
+
+/// Validates the tree as a run; an unnamed config is named after its file.
+config::ExperimentConfig to_experiment(const RunArgs& args, const config::ConfigTree& tree) {
   const std::string stem = args.config_path.empty()
                                ? "default"
                                : std::filesystem::path(args.config_path).stem().string();
-  const config::ExperimentConfig experiment = config::to_experiment_config(tree, stem);
+  return config::to_experiment_config(tree, stem);
+}
+
+void run(const RunArgs& args) {
+  const config::ConfigTree tree = resolve_tree(args, config::SweepBlock::Reject);
+  const config::ExperimentConfig experiment = to_experiment(args, tree);
   const std::string out = args.out_dir.empty() ? "runs/" + experiment.name : args.out_dir;
   spdlog::info("{}: {} on {}, seeds {}, results in {}", experiment.name, experiment.method,
                experiment.env.name, experiment.seeds.size(), out);
@@ -67,10 +78,8 @@ void run(const RunArgs& args) {
 
 /// The config as a run would resolve it (bases, overrides and defaults), and its sweep block.
 void show(const RunArgs& args) {
-  config::ConfigTree tree =
-      config::ConfigTree::load_file(args.config_path, config::SweepBlock::Extract);
-  for (const auto& assignment : args.overrides) tree.apply_override(assignment);
-  config::to_experiment_config(tree, std::filesystem::path(args.config_path).stem().string());
+  const config::ConfigTree tree = resolve_tree(args, config::SweepBlock::Extract);
+  to_experiment(args, tree);  // validated as `ilpo run` would
   std::fputs(tree.to_yaml().c_str(), stdout);
   if (!tree.sweep_block().IsNull()) {
     YAML::Emitter out;
