@@ -17,6 +17,7 @@ constexpr uint64_t kReference = 3;  // the random and expert reference returns
 constexpr uint64_t kIlpoShuffle = 101;
 constexpr uint64_t kIlpoExplore = 102;
 constexpr uint64_t kIlpoReplay = 103;
+constexpr uint64_t kIlpoRestart = 104;  // initial weights of step-1 restarts 1, 2, ...
 
 // Behavioral cloning.
 constexpr uint64_t kBcShuffle = 201;

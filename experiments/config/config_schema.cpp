@@ -81,6 +81,9 @@ const std::vector<ConfigKey>& config_schema() {
        "end online-phase episodes after this many steps, for every method (0: the env's own "
        "limit; evaluation always keeps it)",
        0, 1e9},
+      {"schedule.reset_at_eval", T::Bool, "false",
+       "end the online-phase episode at every evaluation, for every method (the authors' code "
+       "evaluates in the training env and resets it after)"},
 
       {"ilpo.latent_actions", T::Int, "0",
        "|Z|, the number of latent actions; 0: the env's action count", 0, 1024},
@@ -93,6 +96,17 @@ const std::vector<ConfigKey>& config_schema() {
        {"mlp", "conv"}},
       {"ilpo.skip_connections", T::Bool, "true",
        "conv: U-Net skips from E_p's levels into G (off: the appendix's plain bottleneck)"},
+      {"ilpo.state_action_layer", T::Bool, "false",
+       "mlp G: a linear FC after concatenating z's embedding and E_p(s), as in the authors' code "
+       "(trains through autograd)"},
+      {"ilpo.init",
+       T::Choice,
+       "default",
+       "initial weights of every ILPO network: default (LibTorch's) or xavier (Glorot uniform, "
+       "zero biases: the authors' code)",
+       {},
+       {},
+       {"default", "xavier"}},
       {"ilpo.epochs", T::Int, "5",
        "epochs of step 1 over the demonstrations (paper: 1000; its code: 100)", 1, 100000},
       {"ilpo.batch_size", T::Int, "32", "step-1 minibatch size", 1, 1e6},
@@ -100,6 +114,10 @@ const std::vector<ConfigKey>& config_schema() {
       {"ilpo.beta1", T::Double, "0.5", "step-1 Adam beta1", 0, 0.999999},
       {"ilpo.normalize", T::Bool, "false",
        "standardise states and deltas by the dataset's statistics in step 1"},
+      {"ilpo.step1_restarts", T::Int, "1",
+       "train step 1 this many times from different initial weights and keep the model with the "
+       "lowest validation L_min + L_exp (catches a latent policy collapsed onto one latent)",
+       1, 100},
       {"ilpo.step1_checkpoint", T::String, "\"\"",
        "reuse this step-1 checkpoint instead of training step 1"},
       {"ilpo.share_step1", T::Bool, "false",

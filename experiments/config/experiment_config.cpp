@@ -39,17 +39,21 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
   c.schedule.eval_every = tree.get_int("schedule.eval_every");
   c.schedule.eval_episodes = static_cast<int>(tree.get_int("schedule.eval_episodes"));
   c.schedule.train_episode_steps = tree.get_int("schedule.train_episode_steps");
+  c.schedule.reset_at_eval = tree.get_bool("schedule.reset_at_eval");
 
   const nets::NetKind net_kind = nets::parse_net_kind(tree.get_string("ilpo.net"));
   methods::IlpoOptions& o = c.ilpo;
   o.net_kind = net_kind;
   o.latent_actions = static_cast<int>(tree.get_int("ilpo.latent_actions"));
   o.skip_connections = tree.get_bool("ilpo.skip_connections");
+  o.state_action_layer = tree.get_bool("ilpo.state_action_layer");
+  o.init = nets::parse_weight_init(tree.get_string("ilpo.init"));
   o.step1_epochs = static_cast<int>(tree.get_int("ilpo.epochs"));
   o.step1_batch_size = tree.get_int("ilpo.batch_size");
   o.step1_adam.lr = tree.get_double("ilpo.lr");
   o.step1_adam.beta1 = tree.get_double("ilpo.beta1");
   o.normalise = tree.get_bool("ilpo.normalize");
+  o.step1_restarts = static_cast<int>(tree.get_int("ilpo.step1_restarts"));
   o.step1_checkpoint = tree.get_string("ilpo.step1_checkpoint");
   o.step2_batch_size = tree.get_int("ilpo.remap_batch_size");
   o.step2_adam.lr = tree.get_double("ilpo.remap_lr");

@@ -35,6 +35,9 @@ struct ScheduleConfig {
   int eval_episodes = 0;
   /// > 0: online-phase episodes end (truncated) after this many steps; 0: the env's own limit.
   int64_t train_episode_steps = 0;
+  /// End the online-phase episode at every evaluation after the first, so training episodes
+  /// last at most eval_every steps and start where evaluations happen (the authors' code).
+  bool reset_at_eval = false;
 };
 
 struct ExperimentConfig {

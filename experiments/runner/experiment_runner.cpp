@@ -130,7 +130,13 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
   int64_t train_episodes = 0;  // ended in the online phase
   for (int64_t t = 0; t < budget; ++t) {
     throw_if_interrupted();
-    if (t % config.schedule.eval_every == 0) evaluate(t);
+    if (t % config.schedule.eval_every == 0) {
+      evaluate(t);
+      if (config.schedule.reset_at_eval && t > 0) {
+        ++train_episodes;
+        train_env->reset(std::nullopt, observation);
+      }
+    }
     progress.update(t, "return " + std::to_string(static_cast<int>(rows.back().return_mean)));
     const int action = method->act_online(*train_env, observation);
     train_env->step(action, result);

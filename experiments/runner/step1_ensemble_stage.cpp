@@ -21,8 +21,10 @@ std::vector<uint64_t> step1_ensemble_seeds(const config::ExperimentConfig& confi
   const bool wanted =
       config.ensemble == "true" ||
       (config.ensemble == "auto" && !common::resolve_device(config.device).is_cpu());
-  if (!wanted || config.method != "ilpo" || config.share_step1 ||
-      !config.ilpo.step1_checkpoint.empty() || config.ilpo.net_kind != nets::NetKind::Mlp ||
+  // Restarts choose among several models per seed, which the ensemble does not train.
+  if (!wanted || config.method != "ilpo" || config.share_step1 || config.ilpo.step1_restarts > 1 ||
+      config.ilpo.state_action_layer || !config.ilpo.step1_checkpoint.empty() ||
+      config.ilpo.net_kind != nets::NetKind::Mlp ||
       spec.observation_space.dtype != envs::ObsDtype::Float32)
     return {};
   std::vector<uint64_t> seeds;

@@ -19,7 +19,8 @@ namespace ilpo::runner {
 
 /// The seeds whose step 1 the ensemble trains: those of `config` not in `skip` (finished, or with
 /// a step 1 already saved), when the config asks for it (`ensemble`, method ilpo, mlp networks,
-/// vector observations, no ilpo.step1_checkpoint, no ilpo.share_step1) and at least two are left.
+/// vector observations, no ilpo.step1_checkpoint, no ilpo.share_step1, one step-1 restart, no
+/// state_action_layer) and at least two are left.
 /// Empty otherwise: one seed gains nothing from batching.
 std::vector<uint64_t> step1_ensemble_seeds(const config::ExperimentConfig& config,
                                            const envs::EnvSpec& spec,

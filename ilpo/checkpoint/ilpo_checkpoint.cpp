@@ -1,6 +1,7 @@
 #include "ilpo/checkpoint/ilpo_checkpoint.h"
 
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
 #include <torch/torch.h>
@@ -36,6 +37,16 @@ struct Reader {
   bool boolean_or(const std::string& key, bool fallback) {
     c10::IValue v;
     return archive.try_read(key, v) ? v.toBool() : fallback;
+  }
+  /// For keys added after version 1, as boolean_or.
+  int64_t integer_or(const std::string& key, int64_t fallback) {
+    c10::IValue v;
+    return archive.try_read(key, v) ? v.toInt() : fallback;
+  }
+  /// For keys added after version 1, as boolean_or.
+  double real_or(const std::string& key, double fallback) {
+    c10::IValue v;
+    return archive.try_read(key, v) ? v.toDouble() : fallback;
   }
   std::string string(const std::string& key) { return value(key).toStringRef(); }
   /// For keys added after version 1, as boolean_or.
@@ -107,6 +118,7 @@ OutputArchive write_options(const nets::LatentModelOptions& o) {
   a.write("decoder_hidden", o.decoder_hidden);
   a.write("leak", o.leak);
   a.write("split_first_layer", o.split_first_layer);
+  a.write("state_action_layer", o.state_action_layer);
   a.write("skip_connections", o.skip_connections);
   return a;
 }
@@ -122,7 +134,8 @@ nets::LatentModelOptions read_latent_options(Reader r) {
   o.decoder_hidden = r.integer("decoder_hidden");
   o.leak = r.real("leak");
   o.split_first_layer = r.boolean("split_first_layer");
-  o.skip_connections = r.boolean_or("skip_connections", false);  // older conv models had none
+  o.state_action_layer = r.boolean_or("state_action_layer", false);  // added later
+  o.skip_connections = r.boolean_or("skip_connections", false);      // older conv models had none
   return o;
 }
 
@@ -170,6 +183,9 @@ OutputArchive write_summary(const methods::Step1Summary& s) {
   a.write("l_min", s.l_min);
   a.write("l_exp", s.l_exp);
   a.write("val_l_min", s.val_l_min);
+  a.write("val_l_exp", s.val_l_exp);
+  a.write("restarts", static_cast<int64_t>(s.restarts));
+  a.write("restart", static_cast<int64_t>(s.restart));
   return a;
 }
 
@@ -187,6 +203,9 @@ methods::Step1Summary read_summary(Reader r) {
   s.l_min = r.real("l_min");
   s.l_exp = r.real("l_exp");
   s.val_l_min = r.real("val_l_min");
+  s.val_l_exp = r.real_or("val_l_exp", std::numeric_limits<double>::quiet_NaN());
+  s.restarts = static_cast<int>(r.integer_or("restarts", 1));
+  s.restart = static_cast<int>(r.integer_or("restart", 0));
   return s;
 }
 

@@ -143,9 +143,12 @@ std::vector<methods::Step1Summary> Step1EnsembleTrainer::fit(
       stats.steps = steps_;
       stats.l_min = l_min[c].item<double>();
       stats.l_exp = l_exp[c].item<double>();
-      if (val.states.defined())
-        stats.val_l_min = methods::evaluate_l_min(*models_[static_cast<size_t>(c)], val.states,
-                                                  val.deltas, options_.eval_batch_size);
+      if (val.states.defined()) {
+        const methods::Step1LossValues v = methods::evaluate_step1_losses(
+            *models_[static_cast<size_t>(c)], val.states, val.deltas, options_.eval_batch_size);
+        stats.val_l_min = v.l_min;
+        stats.val_l_exp = v.l_exp;
+      }
       stats.seconds = seconds;
       auto& diverged = divergence_[static_cast<size_t>(c)];
       // The checks Step1Trainer makes (there a methods::DivergenceError), kept per seed here.
@@ -182,9 +185,12 @@ std::vector<methods::Step1Summary> Step1EnsembleTrainer::fit(
       s.l_min = h.back().l_min;
       s.l_exp = h.back().l_exp;
       s.val_l_min = h.back().val_l_min;
+      s.val_l_exp = h.back().val_l_exp;
     } else if (val.states.defined()) {
-      s.val_l_min =
-          methods::evaluate_l_min(*model, val.states, val.deltas, options_.eval_batch_size);
+      const methods::Step1LossValues v =
+          methods::evaluate_step1_losses(*model, val.states, val.deltas, options_.eval_batch_size);
+      s.val_l_min = v.l_min;
+      s.val_l_exp = v.l_exp;
     }
   }
   return summaries;

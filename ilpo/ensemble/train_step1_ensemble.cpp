@@ -35,6 +35,8 @@ std::vector<TrainedStep1> train_step1_ensemble(const methods::IlpoOptions& base,
   if (spec.observation_space.dtype != envs::ObsDtype::Float32)
     throw InputError("ensemble: " + spec.name + " observes images; the mlp networks read vectors");
   if (spec.num_actions < 1) throw InputError("ensemble: " + spec.name + " has no actions");
+  if (base.state_action_layer)
+    throw InputError("ensemble: the generator's state_action_layer cannot be stacked");
 
   const c10::Device device = common::resolve_device(base.device);
   common::set_torch_threads(base.threads);
@@ -49,6 +51,7 @@ std::vector<TrainedStep1> train_step1_ensemble(const methods::IlpoOptions& base,
     // As IlpoMethod's constructor: seed, then the latent model is the first thing drawn.
     common::seed_torch(seed);
     nets::LatentModel model(model_options);
+    nets::initialize_weights(*model, base.init);
     model->to(device);
     models.push_back(model);
     shuffle_seeds.push_back(envs::derive_seed(seed, seed_streams::kIlpoShuffle));

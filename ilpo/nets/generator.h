@@ -29,6 +29,12 @@ struct GeneratorOptions {
   /// B x Z instead of materialising the B x Z x (E + latent) concatenation. Same parameters and
   /// the same function; only the speed differs.
   bool split_first_layer = true;
+  /// MLP: the authors' code's generator (ashedwards/ILPO): the first layer over [lrelu(E(s)),
+  /// latent embedding] is a linear FC back to the embedding's width, followed by lrelu and
+  /// FC(hidden), so G has one more layer than the appendix lists. Off: the appendix's
+  /// FC(hidden) directly after the concatenation. Models with it train through autograd (the
+  /// hand-written step-1 pass and the ensemble know only the appendix's layers).
+  bool state_action_layer = false;
   /// Conv: U-Net skip connections. Each deconvolution above the first also reads the encoder's
   /// map of the same resolution, so the generator need not rebuild the whole scene from the
   /// bottleneck: Δ of a scrolling camera is mostly a local shift of what is already in s.

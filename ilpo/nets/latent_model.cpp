@@ -24,6 +24,7 @@ GeneratorOptions LatentModelOptions::generator_options() const {
   o.output_shape = observation_shape;
   o.leak = leak;
   o.split_first_layer = split_first_layer;
+  o.state_action_layer = state_action_layer && kind == NetKind::Mlp;
   o.skip_connections = skip_connections && kind == NetKind::Conv;
   return o;
 }

@@ -31,7 +31,8 @@ struct LatentModelOptions {
   int64_t latent_embedding = 256;  ///< G: one-hot z -> FC(latent_embedding) (paper, images: 120)
   int64_t decoder_hidden = 128;    ///< mlp G: FC(decoder_hidden) -> lrelu -> FC(D)
   double leak = 0.2;
-  bool split_first_layer = true;  ///< see GeneratorOptions::split_first_layer
+  bool split_first_layer = true;    ///< see GeneratorOptions::split_first_layer
+  bool state_action_layer = false;  ///< mlp G: see GeneratorOptions::state_action_layer
   /// Conv: U-Net skip connections from E_p's levels into G (GeneratorOptions::skip_connections).
   /// Without them the plain bottleneck stack of the appendix often stays at the mean-Δ plateau.
   bool skip_connections = true;

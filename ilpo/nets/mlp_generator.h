@@ -1,6 +1,8 @@
 #pragma once
 /// The fully connected generator of the paper's appendix: one-hot z -> FC(latent_embedding),
 /// concatenated with E(s), lrelu, FC(hidden) -> lrelu -> FC(D). All |Z| latents in one pass.
+/// With state_action_layer (the authors' code) the FC after the concatenation is a linear
+/// FC(embedding), then lrelu -> FC(hidden) -> lrelu -> FC(D).
 
 #include <torch/nn/modules/linear.h>
 
@@ -8,8 +10,8 @@
 
 namespace ilpo::nets {
 
-/// Reads embedding, latents, latent_embedding, hidden, output_shape (must be {D}), leak and
-/// split_first_layer.
+/// Reads embedding, latents, latent_embedding, hidden, output_shape (must be {D}), leak,
+/// split_first_layer and state_action_layer.
 class MlpGeneratorImpl : public GeneratorImpl {
  public:
   explicit MlpGeneratorImpl(const GeneratorOptions& options);
@@ -25,11 +27,18 @@ class MlpGeneratorImpl : public GeneratorImpl {
  private:
   GeneratorOptions options_;
   torch::nn::Linear fc_latent{nullptr};  ///< one-hot z (Z) -> latent_embedding
-  /// The decoder's first layer FC([E(s), latent embedding]) -> hidden, stored as its two column
-  /// blocks: the part acting on E(s) (with the bias) and the part acting on the latent.
+  /// The decoder's first layer FC([E(s), latent embedding]) -> hidden (with state_action_layer:
+  /// -> embedding), stored as its two column blocks: the part acting on E(s) (with the bias)
+  /// and the part acting on the latent.
   torch::nn::Linear fc_hidden_state{nullptr};
   torch::nn::Linear fc_hidden_latent{nullptr};
-  torch::nn::Linear fc_out{nullptr};  ///< hidden -> D
+  torch::nn::Linear fc_state_action_out{nullptr};  ///< state_action_layer: embedding -> hidden
+  torch::nn::Linear fc_out{nullptr};               ///< hidden -> D
+
+  /// The first layer's output for E(s)'s part (B x W) and the latents' part (Z x W), and the
+  /// step from their sum to the layer before fc_out.
+  torch::Tensor latent_features() const;
+  torch::Tensor after_first_layer(const torch::Tensor& first);
 };
 TORCH_MODULE(MlpGenerator);
 

@@ -35,6 +35,24 @@ nets::ActionRemap small_remap() {
 
 }  // namespace
 
+TEST_CASE("a step-1 checkpoint keeps the authors' extra generator layer", "[ilpo][checkpoint]") {
+  test::TempDir dir;
+  torch::manual_seed(4);
+  nets::LatentModelOptions o;
+  o.observation_shape = {4};
+  o.latents = 3;
+  o.state_action_layer = true;
+  nets::LatentModel model(o);
+  model->eval();
+  const std::string path = (dir.path() / "step1.pt").string();
+  checkpoint::save_step1(path, model, methods::Step1Summary{});
+  checkpoint::Step1Checkpoint loaded = checkpoint::load_step1(path);
+  CHECK(loaded.model->options().state_action_layer);
+  torch::NoGradGuard no_grad;
+  const torch::Tensor s = torch::randn({6, 4});
+  CHECK(torch::equal(model->forward(s).deltas, loaded.model->forward(s).deltas));
+}
+
 TEST_CASE("a step-1 checkpoint restores identical outputs and its summary", "[ilpo][checkpoint]") {
   test::TempDir dir;
   nets::LatentModel model = trained_looking_model();
@@ -47,6 +65,9 @@ TEST_CASE("a step-1 checkpoint restores identical outputs and its summary", "[il
   summary.seed = 0xfedcba9876543210ULL;  // above INT64_MAX: stored as its bit pattern
   summary.l_min = 0.25;
   summary.l_exp = 0.5;
+  summary.val_l_exp = 0.75;
+  summary.restarts = 3;
+  summary.restart = 2;
   const std::string path = (dir.path() / "sub" / "step1.pt").string();
   checkpoint::save_step1(path, model, summary);
   CHECK(std::filesystem::is_regular_file(path));
@@ -64,6 +85,9 @@ TEST_CASE("a step-1 checkpoint restores identical outputs and its summary", "[il
   CHECK(loaded.summary.adam.beta1 == 0.5);
   CHECK(loaded.summary.l_exp == 0.5);
   CHECK(std::isnan(loaded.summary.val_l_min));
+  CHECK(loaded.summary.val_l_exp == 0.75);
+  CHECK(loaded.summary.restarts == 3);
+  CHECK(loaded.summary.restart == 2);
 
   torch::NoGradGuard no_grad;
   const torch::Tensor raw = torch::randn({9, 4});

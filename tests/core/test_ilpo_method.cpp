@@ -51,6 +51,8 @@ TEST_CASE("IlpoMethod rejects bad options and unreadable observation spaces", "[
                   InputError);
   CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.reset_on_misfit = true; }), spec, {}),
                   InputError);
+  CHECK_THROWS_AS(methods::IlpoMethod(with([](auto& o) { o.step1_restarts = 0; }), spec, {}),
+                  InputError);
   auto image = spec;
   image.observation_space.dtype = envs::ObsDtype::UInt8;
   image.observation_space.shape = {64, 64, 3};
@@ -243,4 +245,41 @@ TEST_CASE("a saved step 1 is reused by another run and must fit its options",
   CHECK_THROWS_AS(bad_norm.train_offline(), InputError);
   std::error_code ec;
   std::filesystem::remove_all(dir, ec);
+}
+
+TEST_CASE("step-1 restarts keep the model with the lowest held-out L_min + L_exp",
+          "[ilpo][method]") {
+  const auto spec = test::cartpole_spec();
+  methods::IlpoOptions o = quick_ilpo_options();
+  methods::IlpoMethod single(o, spec, ilpo_split());
+  single.train_offline();
+  o.step1_restarts = 4;
+  methods::IlpoMethod restarted(o, spec, ilpo_split());
+  std::vector<methods::Step1EpochStats> epochs;
+  restarted.set_epoch_callback([&](const auto& s) { epochs.push_back(s); });
+  restarted.train_offline();
+  const methods::Step1Summary& kept = restarted.step1_summary();
+  CHECK(epochs.size() == 4);  // one epoch per restart
+  CHECK(kept.restarts == 4);
+  REQUIRE(kept.restart >= 0);
+  REQUIRE(kept.restart < 4);
+  // The kept model is the restart whose last epoch scored lowest, and its numbers are its own.
+  const auto score = [](const auto& s) { return s.val_l_min + s.val_l_exp; };
+  for (const auto& e : epochs) CHECK(score(kept) <= score(e));
+  CHECK(score(kept) == score(epochs[static_cast<size_t>(kept.restart)]));
+  CHECK(test::metric(restarted.metrics(), "step1_restart") == kept.restart);
+  // Restart 0 is the single run's model.
+  CHECK(epochs[0].val_l_min == single.step1_summary().val_l_min);
+  CHECK(epochs[0].val_l_exp == single.step1_summary().val_l_exp);
+  if (kept.restart == 0) {
+    WARN("restart 0 won: the kept model is the single run's");
+  } else {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor s = torch::randn({5, 4});
+    CHECK_FALSE(torch::equal(single.latent_model()->policy_logits(s),
+                             restarted.latent_model()->policy_logits(s)));
+  }
+  // Choosing needs held-out demonstrations.
+  methods::IlpoMethod blind(o, spec, {ilpo_split().train, {}});
+  CHECK_THROWS_AS(blind.train_offline(), InputError);
 }

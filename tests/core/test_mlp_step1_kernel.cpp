@@ -101,6 +101,12 @@ TEST_CASE("models the MLP kernel does not cover train through autograd", "[ilpo]
   common::FlatAdam adam_b(bare->parameters(), {});
   CHECK(methods::MlpStep1Kernel::supports(*bare));
   CHECK_THROWS_AS(methods::MlpStep1Kernel(*concatenated, 32), std::invalid_argument);
+  nets::LatentModelOptions authors = concatenated->options();
+  authors.split_first_layer = true;
+  authors.state_action_layer = true;
+  nets::LatentModel extra_layer(authors);
+  common::FlatAdam adam_c(extra_layer->parameters(), {});
+  CHECK_FALSE(methods::MlpStep1Kernel::supports(*extra_layer));
   // A trainer on an unsupported model still trains.
   nets::LatentModel other = kernel_test_model(4, 2, 2, false);
   methods::Step1Trainer trainer = kernel_test_trainer(other, true);

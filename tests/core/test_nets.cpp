@@ -1,6 +1,7 @@
 // Shapes and functional identities of the networks in ilpo/nets/.
 #include <torch/torch.h>
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "envs/input_error.h"
 #include "ilpo/nets/action_remap.h"
@@ -8,6 +9,7 @@
 #include "ilpo/nets/mlp_encoder.h"
 #include "ilpo/nets/mlp_generator.h"
 #include "ilpo/nets/standardizer.h"
+#include "ilpo/nets/weight_init.h"
 
 using namespace ilpo;
 
@@ -180,4 +182,81 @@ TEST_CASE("the standardizer is the identity until fitted and inverts exactly", "
   nets::Standardizer constant(nets::StandardizerOptions{2});
   constant->fit(torch::ones({10, 2}));
   CHECK(torch::isfinite(constant(torch::ones({1, 2}))).all().item<bool>());
+}
+
+TEST_CASE("the authors' generator has a linear state-action layer after the concatenation",
+          "[nets]") {
+  torch::manual_seed(2);
+  const int64_t batch = 5, dims = 3, latents = 3;
+  nets::GeneratorOptions go;
+  go.latents = latents;
+  go.output_shape = {dims};
+  go.state_action_layer = true;
+  nets::MlpGenerator g(go);
+  const auto params = g->named_parameters();
+  REQUIRE(params.contains("fc_state_action_out.weight"));
+  CHECK(params["fc_hidden_state.weight"].sizes() == torch::IntArrayRef({256, 256}));
+  CHECK(params["fc_state_action_out.weight"].sizes() == torch::IntArrayRef({128, 256}));
+  torch::NoGradGuard no_grad;
+  const torch::Tensor e = torch::randn({batch, 256});
+  const torch::Tensor all = g->forward(e);
+  CHECK(all.sizes() == torch::IntArrayRef({batch, latents, dims}));
+  // As the authors' code draws it: [lrelu(E), lrelu(FC(z))] -> FC (linear) -> lrelu -> FC ->
+  // lrelu -> FC(D).
+  const torch::Tensor w_sa =
+      torch::cat({params["fc_hidden_state.weight"], params["fc_hidden_latent.weight"]}, 1);
+  for (int64_t z = 0; z < latents; ++z) {
+    const torch::Tensor onehot =
+        torch::one_hot(torch::full({batch}, z, torch::kInt64), latents).to(torch::kFloat32);
+    const torch::Tensor latent = torch::leaky_relu(
+        torch::linear(onehot, params["fc_latent.weight"], params["fc_latent.bias"]), 0.2);
+    const torch::Tensor sa = torch::linear(torch::cat({torch::leaky_relu(e, 0.2), latent}, 1), w_sa,
+                                           params["fc_hidden_state.bias"]);
+    const torch::Tensor h = torch::leaky_relu(
+        torch::linear(torch::leaky_relu(sa, 0.2), params["fc_state_action_out.weight"],
+                      params["fc_state_action_out.bias"]),
+        0.2);
+    const torch::Tensor expected = torch::linear(h, params["fc_out.weight"], params["fc_out.bias"]);
+    CHECK(max_abs_diff(all.select(1, z), expected) < 1e-5);
+  }
+  // decode() gives forward()'s values for chosen latents.
+  const torch::Tensor chosen = torch::tensor({2, 0, 1, 1, 2}, torch::kInt64).view({batch, 1});
+  CHECK(max_abs_diff(
+            g->decode(e, chosen).squeeze(1),
+            all.gather(1, chosen.view({batch, 1, 1}).expand({batch, 1, dims})).squeeze(1)) < 1e-5);
+}
+
+TEST_CASE("Xavier initialisation: Glorot-uniform weights of the whole layer, zero biases",
+          "[nets]") {
+  torch::manual_seed(3);
+  nets::LatentModelOptions o = small_model(4, 3);
+  nets::LatentModel model(o);
+  nets::initialize_weights(*model, nets::WeightInit::Xavier);
+  for (const auto& p : model->named_parameters()) {
+    INFO(p.key());
+    if (p.key().find("bias") != std::string::npos) CHECK(p.value().abs().max().item<double>() == 0);
+  }
+  const auto params = model->named_parameters();
+  // encoder.fc1: 4 -> 128; its largest weight approaches sqrt(6 / 132) and never passes it.
+  const double fc1_max = params["encoder.fc1.weight"].abs().max().item<double>();
+  CHECK(fc1_max <= std::sqrt(6.0 / 132.0));
+  CHECK(fc1_max > 0.9 * std::sqrt(6.0 / 132.0));
+  // The generator's first layer is one layer of fan-in 256 + 256 stored as two blocks.
+  const double bound = std::sqrt(6.0 / (512.0 + 128.0));
+  for (const char* block :
+       {"generator.fc_hidden_state.weight", "generator.fc_hidden_latent.weight"}) {
+    const double m = params[block].abs().max().item<double>();
+    CHECK(m <= bound);
+    CHECK(m > 0.9 * bound);
+  }
+  // Default leaves the weights as LibTorch drew them.
+  torch::manual_seed(3);
+  nets::LatentModel a(o);
+  torch::manual_seed(3);
+  nets::LatentModel b(o);
+  nets::initialize_weights(*b, nets::WeightInit::Default);
+  CHECK(torch::equal(a->named_parameters()["encoder.fc1.weight"],
+                     b->named_parameters()["encoder.fc1.weight"]));
+  CHECK(nets::parse_weight_init("xavier") == nets::WeightInit::Xavier);
+  CHECK_THROWS_AS(nets::parse_weight_init("he"), InputError);
 }

@@ -62,6 +62,25 @@ TEST_CASE("L_min and L_exp match hand-computed values", "[ilpo][step1]") {
   CHECK(l.l_exp.item<double>() == Approx(0.9375).epsilon(1e-6));
 }
 
+TEST_CASE("held-out L_min and L_exp are the training losses' values, in any chunk size",
+          "[ilpo][step1]") {
+  const data::Transitions t = bimodal_world(300, 0.6, 5);
+  nets::LatentModel model = make_model(1, 2, 6);
+  torch::NoGradGuard no_grad;
+  const methods::Step1Losses want =
+      reference_losses(model->forward(t.states), t.next_states - t.states);
+  for (int64_t chunk : {7, 4096}) {
+    const methods::Step1LossValues got =
+        methods::evaluate_step1_losses(*model, t.states, t.next_states - t.states, chunk);
+    CHECK(got.l_min == Approx(want.l_min.item<double>()).epsilon(1e-5));
+    CHECK(got.l_exp == Approx(want.l_exp.item<double>()).epsilon(1e-5));
+  }
+  const methods::Step1LossValues none =
+      methods::evaluate_step1_losses(*model, t.states.narrow(0, 0, 0), t.states.narrow(0, 0, 0));
+  CHECK(std::isnan(none.l_min));
+  CHECK(std::isnan(none.l_exp));
+}
+
 TEST_CASE("the fused losses agree with the plain formulation, values and gradients",
           "[ilpo][step1]") {
   nets::LatentModel model = make_model(3, 3, 4);
@@ -166,6 +185,9 @@ TEST_CASE("step 1 finds both modes of a +1/-1 world and their probabilities",
   REQUIRE(seen.size() == 12);
   CHECK(seen.back().steps == 12 * (4000 / 32));
   CHECK(summary.val_l_min < 0.02);  // both modes predicted: min over z of the error is ~0
+  // A mixed policy cannot predict a ±1 step better than its variance 4 p (1 - p) = 0.84.
+  CHECK(summary.val_l_exp == Approx(0.84).margin(0.1));
+  CHECK(summary.val_l_exp == seen.back().val_l_exp);
 
   torch::NoGradGuard no_grad;
   const torch::Tensor s = torch::linspace(-4.5, 4.5, 50).view({50, 1});

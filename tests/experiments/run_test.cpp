@@ -102,6 +102,31 @@ TEST_CASE("shorter training episodes and the outcome memory reach the run and it
   CHECK_THAT(bad.output, !Catch::Contains("epoch 1/1"));
 }
 
+TEST_CASE("schedule.reset_at_eval ends the training episode at every evaluation", "[run][cli]") {
+  TempDir dir("reset_at_eval");
+  // CartPole cannot fall within 4 steps of its start, so 100 interactions in 4-step episodes
+  // are 25 episodes. Resetting at the evaluations at 10, 20, ..., 90 (not at 0, nothing has
+  // happened, nor at 100, the run is over) ends each 10-step block after 4, 8 and 10 steps:
+  // 9 blocks of 3 endings, then 2 in the last block, 29 in all.
+  const auto episodes = [&](bool reset) {
+    const auto r = run_ilpo(
+        "run --set ilpo.epochs=1 --set demos.generate.steps=2000 --set demos.cache_dir=" +
+        dir.str() +
+        "/demos --set schedule.interactions=100 --set schedule.eval_every=10 --set "
+        "schedule.eval_episodes=1 --set schedule.train_episode_steps=4 --set "
+        "schedule.reset_at_eval=" +
+        std::string(reset ? "true" : "false") + " --out " + dir.str() + (reset ? "/on" : "/off"));
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    const std::string key = "online-phase episodes ended: ";
+    const auto at = r.output.find(key);
+    REQUIRE(at != std::string::npos);
+    return std::stoi(r.output.substr(at + key.size()));
+  };
+  CHECK(episodes(false) == 25);
+  CHECK(episodes(true) == 29);
+}
+
 TEST_CASE("the runner ends a training episode when reset_on_misfit asks", "[run][cli]") {
   TempDir dir("reset");
   const std::string out = dir.str() + "/out";

@@ -42,6 +42,7 @@ void validate(const IlpoOptions& o) {
   check_positive(o.step2_batch_size >= 1, "step2_batch_size must be >= 1");
   check_positive(o.epsilon >= 0.0 && o.epsilon <= 1.0, "epsilon must lie in [0, 1]");
   check_positive(o.threads >= 1, "threads must be >= 1");
+  check_positive(o.step1_restarts >= 1, "step1_restarts must be >= 1");
   check_positive(o.outcome_memory || !o.remap_fitting_rows,
                  "remap_fitting_rows needs outcome_memory, whose good-fit threshold it uses");
   check_positive(o.outcome_memory || !o.reset_on_misfit,
@@ -68,6 +69,8 @@ IlpoMethod::IlpoMethod(IlpoOptions options, envs::EnvSpec spec,
   if (options_.net_kind == nets::NetKind::Mlp && images_)
     throw InputError("ilpo: " + spec_.name + " observes images; the mlp networks read vectors " +
                      "(use ilpo.net: conv)");
+  if (options_.state_action_layer && options_.net_kind != nets::NetKind::Mlp)
+    throw InputError("ilpo: state_action_layer is a layer of the mlp generator (ilpo.net: mlp)");
   if (options_.net_kind == nets::NetKind::Conv && !images_)
     throw InputError("ilpo: " + spec_.name + " observes vectors; the conv networks read images " +
                      "(use ilpo.net: mlp)");
@@ -85,7 +88,9 @@ IlpoMethod::IlpoMethod(IlpoOptions options, envs::EnvSpec spec,
   model_options.latents = latents_;
   if (images_) model_options.latent_embedding = kConvLatentEmbedding;
   model_options.skip_connections = options_.skip_connections;
+  model_options.state_action_layer = options_.state_action_layer;
   model_ = nets::LatentModel(model_options);
+  nets::initialize_weights(*model_, options_.init);
   model_->to(device_);
 
   nets::ActionRemapOptions remap_options;
@@ -98,6 +103,7 @@ IlpoMethod::IlpoMethod(IlpoOptions options, envs::EnvSpec spec,
     remap_options.hidden1 = remap_options.hidden2 = kConvRemapHidden;
   }
   remap_ = nets::ActionRemap(remap_options);
+  nets::initialize_weights(*remap_, options_.init);
   remap_->to(device_);
 }
 
@@ -107,6 +113,11 @@ void IlpoMethod::train_offline() {
   if (options_.outcome_memory && demos_.validation.size() == 0)
     throw InputError(
         "ilpo.outcome_memory: needs validation demonstrations to set its thresholds (raise "
+        "demos.validation_fraction, or record more episodes)");
+  if (options_.step1_restarts > 1 && options_.step1_checkpoint.empty() &&
+      demos_.validation.size() == 0)
+    throw InputError(
+        "ilpo.step1_restarts: needs validation demonstrations to choose among the restarts (raise "
         "demos.validation_fraction, or record more episodes)");
   if (!options_.step1_checkpoint.empty()) {
     checkpoint::Step1Checkpoint loaded = checkpoint::load_step1(options_.step1_checkpoint, device_);
@@ -127,30 +138,7 @@ void IlpoMethod::train_offline() {
     spdlog::info("ilpo: loaded step 1 from {} ({} epochs, val L_min {:.5f})",
                  options_.step1_checkpoint, step1_summary_.epochs, step1_summary_.val_l_min);
   } else {
-    Step1Options s1;
-    s1.epochs = options_.step1_epochs;
-    s1.batch_size = options_.step1_batch_size;
-    s1.adam = options_.step1_adam;
-    s1.normalise = options_.normalise;
-    s1.seed = envs::derive_seed(options_.seed, seed_streams::kIlpoShuffle);
-    Step1Trainer trainer(model_, s1);
-    if (!stream_dir_.empty()) {
-      data::ImageBatchStreamOptions so;
-      so.dataset_dir = stream_dir_;
-      so.episodes = stream_episodes_;
-      so.batch_size = s1.batch_size;
-      so.epochs = s1.epochs;
-      so.seed = s1.seed;
-      data::ImageBatchStream stream(so);
-      spdlog::info("ilpo step 1: streaming {} transitions from {} (at most {:.0f} MB buffered)",
-                   stream.transitions(), stream_dir_,
-                   static_cast<double>(stream.memory_bound_bytes()) / 1e6);
-      step1_summary_ = trainer.fit(stream, demos_.validation, epoch_callback_);
-    } else {
-      step1_summary_ = trainer.fit(demos_.train, demos_.validation, epoch_callback_);
-    }
-    step1_summary_.seed = options_.seed;
-    step1_history_ = trainer.history();
+    train_step1_with_restarts();
   }
   model_->eval();
   RemapLearnerOptions s2;
@@ -161,6 +149,72 @@ void IlpoMethod::train_offline() {
   trained_ = true;
   compute_offline_diagnostics();
   if (options_.outcome_memory) start_outcome_memory();
+}
+
+Step1Summary IlpoMethod::train_step1(nets::LatentModel& model, uint64_t shuffle_seed) {
+  Step1Options s1;
+  s1.epochs = options_.step1_epochs;
+  s1.batch_size = options_.step1_batch_size;
+  s1.adam = options_.step1_adam;
+  s1.normalise = options_.normalise;
+  s1.seed = shuffle_seed;
+  Step1Trainer trainer(model, s1);
+  Step1Summary summary;
+  if (!stream_dir_.empty()) {
+    data::ImageBatchStreamOptions so;
+    so.dataset_dir = stream_dir_;
+    so.episodes = stream_episodes_;
+    so.batch_size = s1.batch_size;
+    so.epochs = s1.epochs;
+    so.seed = s1.seed;
+    data::ImageBatchStream stream(so);
+    spdlog::info("ilpo step 1: streaming {} transitions from {} (at most {:.0f} MB buffered)",
+                 stream.transitions(), stream_dir_,
+                 static_cast<double>(stream.memory_bound_bytes()) / 1e6);
+    summary = trainer.fit(stream, demos_.validation, epoch_callback_);
+  } else {
+    summary = trainer.fit(demos_.train, demos_.validation, epoch_callback_);
+  }
+  summary.seed = options_.seed;
+  step1_history_ = trainer.history();
+  return summary;
+}
+
+void IlpoMethod::train_step1_with_restarts() {
+  const uint64_t shuffle = envs::derive_seed(options_.seed, seed_streams::kIlpoShuffle);
+  step1_summary_ = train_step1(model_, shuffle);
+  const int restarts = options_.step1_restarts;
+  if (restarts <= 1) return;
+  // Restart 0 is the model a single run trains (same weights, same data order), so a run with
+  // restarts differs from one without only where another restart wins.
+  const auto held_out = [](const Step1Summary& s) { return s.val_l_min + s.val_l_exp; };
+  spdlog::info("ilpo step 1: restart 1/{} held-out L_min + L_exp {:.5f}", restarts,
+               held_out(step1_summary_));
+  std::vector<Step1EpochStats> best_history = step1_history_;
+  int best = 0;
+  for (int r = 1; r < restarts; ++r) {
+    const uint64_t restart_seed = envs::derive_seed(
+        envs::derive_seed(options_.seed, seed_streams::kIlpoRestart), static_cast<uint64_t>(r));
+    common::seed_torch(restart_seed);
+    nets::LatentModel candidate(model_->options());
+    nets::initialize_weights(*candidate, options_.init);
+    candidate->to(device_);
+    const Step1Summary summary =
+        train_step1(candidate, envs::derive_seed(shuffle, static_cast<uint64_t>(r)));
+    spdlog::info("ilpo step 1: restart {}/{} held-out L_min + L_exp {:.5f}", r + 1, restarts,
+                 held_out(summary));
+    // NaN never wins: a comparison with NaN is false.
+    if (held_out(summary) < held_out(step1_summary_)) {
+      model_ = candidate;
+      step1_summary_ = summary;
+      best_history = step1_history_;
+      best = r;
+    }
+  }
+  step1_history_ = std::move(best_history);
+  step1_summary_.restarts = restarts;
+  step1_summary_.restart = best;
+  spdlog::info("ilpo step 1: kept restart {}/{}", best + 1, restarts);
 }
 
 void IlpoMethod::start_outcome_memory() {
@@ -304,6 +358,8 @@ std::vector<Metric> IlpoMethod::metrics() const {
   m.push_back({"step1_l_min", step1_summary_.l_min});
   m.push_back({"step1_l_exp", step1_summary_.l_exp});
   m.push_back({"step1_val_l_min", step1_summary_.val_l_min});
+  m.push_back({"step1_val_l_exp", step1_summary_.val_l_exp});
+  m.push_back({"step1_restart", static_cast<double>(step1_summary_.restart)});
   const double nan = std::nan("");
   m.push_back({"step1_val_label_agreement", val_label_agreement_.value_or(nan)});
   m.push_back({"step1_val_label_chance", val_label_chance_.value_or(nan)});

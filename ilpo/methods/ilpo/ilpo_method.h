@@ -79,6 +79,11 @@ class IlpoMethod : public Method {
  private:
   /// Greedy actions for raw observation rows (N x ...), as int64 on the CPU.
   torch::Tensor greedy_actions(const torch::Tensor& raw_states);
+  /// Trains `model` with step 1's options and the given data order; sets step1_history_.
+  Step1Summary train_step1(nets::LatentModel& model, uint64_t shuffle_seed);
+  /// Step 1 of model_, then of options_.step1_restarts - 1 more initialisations; keeps the one
+  /// with the lowest held-out L_min + L_exp in model_ and step1_summary_.
+  void train_step1_with_restarts();
   void compute_offline_diagnostics();
   /// Sets up the outcome memory's thresholds from the validation demonstrations.
   void start_outcome_memory();

@@ -8,6 +8,7 @@
 #include "envs/input_error.h"
 #include "ilpo/common/adam_config.h"
 #include "ilpo/nets/net_kind.h"
+#include "ilpo/nets/weight_init.h"
 
 namespace ilpo::methods {
 
@@ -67,6 +68,11 @@ struct IlpoOptions {
   nets::NetKind net_kind = nets::NetKind::Mlp;
   /// Conv: U-Net skip connections from E_p into G (nets::GeneratorOptions::skip_connections).
   bool skip_connections = true;
+  /// Mlp: G's extra linear layer after the concatenation, as in the authors' code
+  /// (nets::GeneratorOptions::state_action_layer).
+  bool state_action_layer = false;
+  /// Initial weights of every network (E_p, G, π, π_ξ); Xavier is the authors' code's.
+  nets::WeightInit init = nets::WeightInit::Default;
 
   // --- step 1 (offline): L_min + L_exp on the demonstrations
   int step1_epochs = 5;
@@ -75,6 +81,11 @@ struct IlpoOptions {
   /// Standardise states and Δ per dimension by the training set's mean/std before step 1. The
   /// statistics are stored in the model (and its checkpoint), so step 2 uses them too.
   bool normalise = false;
+  /// Train step 1 this many times from different initial weights (and data orders) and keep the
+  /// model with the lowest L_min + L_exp on the validation demonstrations: the step-1 objective
+  /// on held-out data, which a latent policy collapsed onto one latent fails on L_exp. Restart 0
+  /// is the single run's model. Needs validation demonstrations when > 1.
+  int step1_restarts = 1;
   /// Non-empty: train_offline() loads this step-1 checkpoint instead of training. Its |Z| and
   /// normalisation must agree with latent_actions (when set) and normalise; the step-1 training
   /// fields above are then not used (the checkpoint records the ones it was trained with).

@@ -86,7 +86,8 @@ bool kernel_ready(const torch::Tensor& t) {
 
 // An MLP model with the split first generator layer: the network the kernel is written for.
 bool supports_architecture(const nets::LatentModelOptions& o) {
-  return o.kind == nets::NetKind::Mlp && o.split_first_layer && o.observation_shape.size() == 1;
+  return o.kind == nets::NetKind::Mlp && o.split_first_layer && !o.state_action_layer &&
+         o.observation_shape.size() == 1;
 }
 
 }  // namespace

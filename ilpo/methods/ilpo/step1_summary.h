@@ -17,6 +17,7 @@ struct Step1EpochStats {
   double l_min = 0.0;
   double l_exp = 0.0;
   double val_l_min = std::numeric_limits<double>::quiet_NaN();  ///< NaN without validation data
+  double val_l_exp = std::numeric_limits<double>::quiet_NaN();  ///< NaN without validation data
   double seconds = 0.0;                                         ///< wall time of the epoch
 };
 using Step1EpochCallback = std::function<void(const Step1EpochStats&)>;
@@ -32,6 +33,12 @@ struct Step1Summary {
   double l_min = std::numeric_limits<double>::quiet_NaN();  ///< last epoch's means
   double l_exp = std::numeric_limits<double>::quiet_NaN();
   double val_l_min = std::numeric_limits<double>::quiet_NaN();
+  double val_l_exp = std::numeric_limits<double>::quiet_NaN();
+  /// Step 1 trained this many models from different initialisations (IlpoOptions::step1_restarts)
+  /// and kept the one with the lowest held-out val_l_min + val_l_exp: restart `restart`
+  /// (0-based; restart 0 is the initialisation a single model gets).
+  int restarts = 1;
+  int restart = 0;
 };
 
 }  // namespace ilpo::methods

@@ -86,20 +86,30 @@ Step1Losses step1_losses_winners_only(nets::LatentModelImpl& model,
   return {l_min, residual.square().sum() / batch};
 }
 
-double evaluate_l_min(nets::LatentModelImpl& model, const torch::Tensor& model_states,
-                      const torch::Tensor& model_deltas, int64_t chunk) {
+Step1LossValues evaluate_step1_losses(nets::LatentModelImpl& model,
+                                      const torch::Tensor& model_states,
+                                      const torch::Tensor& model_deltas, int64_t chunk) {
   torch::NoGradGuard no_grad;
   const int64_t n = model_states.size(0);
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  double total = 0.0;
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  if (n == 0) return {nan, nan};
+  double total_min = 0.0, total_exp = 0.0;
   for (int64_t begin = 0; begin < n; begin += chunk) {
     const int64_t len = std::min(chunk, n - begin);
-    const torch::Tensor s = model_states.narrow(0, begin, len);
+    const nets::LatentModelOutput out = model.forward(model_states.narrow(0, begin, len));
+    const torch::Tensor g = out.deltas.flatten(2);
     const torch::Tensor d = model_deltas.narrow(0, begin, len).flatten(1);
-    const torch::Tensor g = model.predict_deltas(s).flatten(2);
-    total += (g - d.unsqueeze(1)).square().sum(-1).amin(1).sum().item<double>();
+    total_min += (g - d.unsqueeze(1)).square().sum(-1).amin(1).sum().item<double>();
+    const torch::Tensor expected =
+        torch::bmm(torch::softmax(out.logits, 1).unsqueeze(1), g).squeeze(1);
+    total_exp += (expected - d).square().sum().item<double>();
   }
-  return total / static_cast<double>(n);
+  return {total_min / static_cast<double>(n), total_exp / static_cast<double>(n)};
+}
+
+double evaluate_l_min(nets::LatentModelImpl& model, const torch::Tensor& model_states,
+                      const torch::Tensor& model_deltas, int64_t chunk) {
+  return evaluate_step1_losses(model, model_states, model_deltas, chunk).l_min;
 }
 
 ModelBatch to_model_coordinates(nets::LatentModelImpl& model, const data::Transitions& raw) {
@@ -198,8 +208,12 @@ void Step1Trainer::finish_epoch(int epoch, const std::vector<torch::Tensor>& bat
   stats.steps = steps_;
   stats.l_min = torch::stack(batch_min).sum().item<double>() / batches;
   stats.l_exp = torch::stack(batch_exp).sum().item<double>() / batches;
-  if (val.states.defined())
-    stats.val_l_min = evaluate_l_min(*model_, val.states, val.deltas, options_.eval_batch_size);
+  if (val.states.defined()) {
+    const Step1LossValues v =
+        evaluate_step1_losses(*model_, val.states, val.deltas, options_.eval_batch_size);
+    stats.val_l_min = v.l_min;
+    stats.val_l_exp = v.l_exp;
+  }
   // Checked once per epoch: the epoch's losses are already synchronised here.
   require_finite(stats.l_min, "ILPO step 1 L_min (epoch " + std::to_string(epoch) + ")");
   require_finite(stats.l_exp, "ILPO step 1 L_exp (epoch " + std::to_string(epoch) + ")");
@@ -207,8 +221,10 @@ void Step1Trainer::finish_epoch(int epoch, const std::vector<torch::Tensor>& bat
     require_finite(stats.val_l_min,
                    "ILPO step 1 validation L_min (epoch " + std::to_string(epoch) + ")");
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  spdlog::info("ilpo step 1: epoch {}/{} L_min {:.5f} L_exp {:.5f} val L_min {:.5f} ({:.1f} s)",
-               epoch, options_.epochs, stats.l_min, stats.l_exp, stats.val_l_min, stats.seconds);
+  spdlog::info(
+      "ilpo step 1: epoch {}/{} L_min {:.5f} L_exp {:.5f} val L_min {:.5f} L_exp {:.5f} ({:.1f} s)",
+      epoch, options_.epochs, stats.l_min, stats.l_exp, stats.val_l_min, stats.val_l_exp,
+      stats.seconds);
   history_.push_back(stats);
   if (on_epoch) on_epoch(stats);
 }
@@ -226,8 +242,12 @@ Step1Summary Step1Trainer::finish(const ModelBatch& val) {
     summary.l_min = history_.back().l_min;
     summary.l_exp = history_.back().l_exp;
     summary.val_l_min = history_.back().val_l_min;
+    summary.val_l_exp = history_.back().val_l_exp;
   } else if (val.states.defined()) {
-    summary.val_l_min = evaluate_l_min(*model_, val.states, val.deltas, options_.eval_batch_size);
+    const Step1LossValues v =
+        evaluate_step1_losses(*model_, val.states, val.deltas, options_.eval_batch_size);
+    summary.val_l_min = v.l_min;
+    summary.val_l_exp = v.l_exp;
   }
   return summary;
 }

@@ -60,7 +60,14 @@ Step1Losses step1_losses_winners_only(nets::LatentModelImpl& model,
                                       const torch::Tensor& model_states,
                                       const torch::Tensor& model_deltas);
 
-/// mean_b min_z ||Δ - G||² over all rows, without gradients, `chunk` rows per forward pass.
+/// L_min and L_exp over all rows (means over rows), without gradients, `chunk` rows per forward
+/// pass. On held-out transitions L_exp says how well the latent policy predicts what the
+/// demonstrator did next: a policy collapsed onto one latent predicts that latent's outcome
+/// everywhere, which L_min cannot see (it ignores the policy).
+Step1LossValues evaluate_step1_losses(nets::LatentModelImpl& model,
+                                      const torch::Tensor& model_states,
+                                      const torch::Tensor& model_deltas, int64_t chunk = 4096);
+/// evaluate_step1_losses(...).l_min.
 double evaluate_l_min(nets::LatentModelImpl& model, const torch::Tensor& model_states,
                       const torch::Tensor& model_deltas, int64_t chunk = 4096);
 

@@ -1,0 +1,34 @@
+#pragma once
+/// How a network's weights start. LibTorch's default (Kaiming-uniform weights, uniform biases in
+/// ±1/sqrt(fan_in)) or the authors' code's: TensorFlow's fully_connected and conv layers draw
+/// Glorot (Xavier) uniform weights and start every bias at zero.
+
+#include <string>
+
+#include "envs/input_error.h"
+
+namespace torch::nn {
+class Module;
+}
+
+namespace ilpo::nets {
+
+enum class WeightInit { Default, Xavier };
+
+inline const char* to_string(WeightInit init) {
+  return init == WeightInit::Default ? "default" : "xavier";
+}
+
+/// "default" or "xavier"; throws ilpo::InputError otherwise.
+inline WeightInit parse_weight_init(const std::string& name) {
+  if (name == "default") return WeightInit::Default;
+  if (name == "xavier") return WeightInit::Xavier;
+  throw InputError("init '" + name + "': expected default or xavier");
+}
+
+/// Re-draws every Linear, Conv2d and ConvTranspose2d layer under `root` with `init`, from
+/// LibTorch's generator; Default leaves the module as constructed. A layer stored as column
+/// blocks (the MLP generator's first layer) is drawn as the one layer it is.
+void initialize_weights(torch::nn::Module& root, WeightInit init);
+
+}  // namespace ilpo::nets
