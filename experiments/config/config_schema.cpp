@@ -102,11 +102,11 @@ const std::vector<ConfigKey>& config_schema() {
       {"ilpo.init",
        T::Choice,
        "default",
-       "initial weights of every ILPO network: default (LibTorch's) or xavier (Glorot uniform, "
-       "zero biases: the authors' code)",
+       "initial weights of every ILPO network: default (LibTorch's) or authors (the authors' code: "
+       "Glorot-uniform FC weights, N(0, 0.02) conv filters, zero biases)",
        {},
        {},
-       {"default", "xavier"}},
+       {"default", "authors"}},
       {"ilpo.epochs", T::Int, "5",
        "epochs of step 1 over the demonstrations (paper: 1000; its code: 100)", 1, 100000},
       {"ilpo.batch_size", T::Int, "32", "step-1 minibatch size", 1, 1e6},

@@ -13,11 +13,7 @@ void glorot_uniform(torch::Tensor& weight, int64_t fan_in, int64_t fan_out) {
   weight.uniform_(-bound, bound);
 }
 
-int64_t receptive_field(const torch::Tensor& weight) {
-  int64_t r = 1;
-  for (int64_t d = 2; d < weight.dim(); ++d) r *= weight.size(d);
-  return r;
-}
+constexpr double kFilterStd = 0.02;  // the authors' conv and deconv filters (pix2pix's)
 
 }  // namespace
 
@@ -47,13 +43,10 @@ void initialize_weights(torch::nn::Module& root, WeightInit init) {
       glorot_uniform(linear->weight, fan_in, fan_out);
       if (linear->bias.defined()) linear->bias.zero_();
     } else if (auto* conv = m.as<torch::nn::Conv2d>()) {
-      const int64_t r = receptive_field(conv->weight);
-      glorot_uniform(conv->weight, conv->weight.size(1) * r, conv->weight.size(0) * r);
+      conv->weight.normal_(0.0, kFilterStd);
       if (conv->bias.defined()) conv->bias.zero_();
     } else if (auto* deconv = m.as<torch::nn::ConvTranspose2d>()) {
-      // ConvTranspose2d's weight is in x out x kh x kw.
-      const int64_t r = receptive_field(deconv->weight);
-      glorot_uniform(deconv->weight, deconv->weight.size(0) * r, deconv->weight.size(1) * r);
+      deconv->weight.normal_(0.0, kFilterStd);
       if (deconv->bias.defined()) deconv->bias.zero_();
     }
   }

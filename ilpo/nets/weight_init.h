@@ -1,7 +1,8 @@
 #pragma once
-/// How a network's weights start. LibTorch's default (Kaiming-uniform weights, uniform biases in
-/// ±1/sqrt(fan_in)) or the authors' code's: TensorFlow's fully_connected and conv layers draw
-/// Glorot (Xavier) uniform weights and start every bias at zero.
+/// How a network's weights start: LibTorch's default (Kaiming-uniform weights, uniform biases in
+/// ±1/sqrt(fan_in)), or the authors' code's (ashedwards/ILPO): its fully connected layers are
+/// TF-Slim's, Glorot (Xavier) uniform weights and zero biases, and its conv and deconv filters
+/// are drawn from N(0, 0.02) without biases (here: biases at zero).
 
 #include <string>
 
@@ -13,17 +14,17 @@ class Module;
 
 namespace ilpo::nets {
 
-enum class WeightInit { Default, Xavier };
+enum class WeightInit { Default, Authors };
 
 inline const char* to_string(WeightInit init) {
-  return init == WeightInit::Default ? "default" : "xavier";
+  return init == WeightInit::Default ? "default" : "authors";
 }
 
-/// "default" or "xavier"; throws ilpo::InputError otherwise.
+/// "default" or "authors"; throws ilpo::InputError otherwise.
 inline WeightInit parse_weight_init(const std::string& name) {
   if (name == "default") return WeightInit::Default;
-  if (name == "xavier") return WeightInit::Xavier;
-  throw InputError("init '" + name + "': expected default or xavier");
+  if (name == "authors") return WeightInit::Authors;
+  throw InputError("init '" + name + "': expected default or authors");
 }
 
 /// Re-draws every Linear, Conv2d and ConvTranspose2d layer under `root` with `init`, from

@@ -226,12 +226,12 @@ TEST_CASE("the authors' generator has a linear state-action layer after the conc
             all.gather(1, chosen.view({batch, 1, 1}).expand({batch, 1, dims})).squeeze(1)) < 1e-5);
 }
 
-TEST_CASE("Xavier initialisation: Glorot-uniform weights of the whole layer, zero biases",
+TEST_CASE("the authors' initialisation: Glorot-uniform weights of the whole layer, zero biases",
           "[nets]") {
   torch::manual_seed(3);
   nets::LatentModelOptions o = small_model(4, 3);
   nets::LatentModel model(o);
-  nets::initialize_weights(*model, nets::WeightInit::Xavier);
+  nets::initialize_weights(*model, nets::WeightInit::Authors);
   for (const auto& p : model->named_parameters()) {
     INFO(p.key());
     if (p.key().find("bias") != std::string::npos) CHECK(p.value().abs().max().item<double>() == 0);
@@ -257,6 +257,6 @@ TEST_CASE("Xavier initialisation: Glorot-uniform weights of the whole layer, zer
   nets::initialize_weights(*b, nets::WeightInit::Default);
   CHECK(torch::equal(a->named_parameters()["encoder.fc1.weight"],
                      b->named_parameters()["encoder.fc1.weight"]));
-  CHECK(nets::parse_weight_init("xavier") == nets::WeightInit::Xavier);
+  CHECK(nets::parse_weight_init("authors") == nets::WeightInit::Authors);
   CHECK_THROWS_AS(nets::parse_weight_init("he"), InputError);
 }

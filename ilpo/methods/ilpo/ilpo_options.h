@@ -71,7 +71,7 @@ struct IlpoOptions {
   /// Mlp: G's extra linear layer after the concatenation, as in the authors' code
   /// (nets::GeneratorOptions::state_action_layer).
   bool state_action_layer = false;
-  /// Initial weights of every network (E_p, G, π, π_ξ); Xavier is the authors' code's.
+  /// Initial weights of every network (E_p, G, π, π_ξ): LibTorch's, or the authors' code's.
   nets::WeightInit init = nets::WeightInit::Default;
 
   // --- step 1 (offline): L_min + L_exp on the demonstrations
