@@ -11,7 +11,10 @@ sweep:
   grid:
     method: [ilpo, bco, bc, random, expert]
   cases:
-    # Per-environment step-1 settings, as in configs/<env>_ilpo.yaml (see FINDINGS in README).
-    - {env.name: CartPole-v1, ilpo.epochs: 5}
-    - {env.name: Acrobot-v1, ilpo.epochs: 60, ilpo.normalize: true}
-    - {env.name: MountainCar-v0, ilpo.epochs: 30, ilpo.normalize: true}
+    # Per-environment step-1 settings, as in configs/<env>_ilpo.yaml. ilpo.step1_restarts: 3
+    # trains three step-1 models per seed and keeps the one with the lowest validation
+    # L_min + L_exp: one seed in five collapsed its latent policy with a single model
+    # (docs/seed_failures.md). The same runs as configs/paper/step1_restarts.yaml's restarts 3.
+    - {env.name: CartPole-v1, ilpo.epochs: 5, ilpo.normalize: false, ilpo.step1_restarts: 3}
+    - {env.name: Acrobot-v1, ilpo.epochs: 60, ilpo.normalize: true, ilpo.step1_restarts: 3}
+    - {env.name: MountainCar-v0, ilpo.epochs: 30, ilpo.normalize: true, ilpo.step1_restarts: 3}

@@ -13,6 +13,6 @@ sweep:
   grid:
     ilpo.step1_restarts: [1, 3]
   cases:
-    - {env.name: CartPole-v1, ilpo.epochs: 5}
+    - {env.name: CartPole-v1, ilpo.epochs: 5, ilpo.normalize: false}
     - {env.name: Acrobot-v1, ilpo.epochs: 60, ilpo.normalize: true}
     - {env.name: MountainCar-v0, ilpo.epochs: 30, ilpo.normalize: true}

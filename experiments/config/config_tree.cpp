@@ -308,7 +308,10 @@ std::string ConfigTree::to_yaml() const {
       YAML::Node child = cursor[parts[i]];
       cursor.reset(child);
     }
-    cursor[parts.back()] = node;
+    // A clone: assigning the tree's own node would merge its yaml-cpp memory (shared with every
+    // copy of the tree a sweep makes, one per run) into root's, so a sweep of N runs spent
+    // O(N^2) here (minutes for the 750 runs of Figure 3).
+    cursor[parts.back()] = YAML::Clone(node);
   }
   YAML::Emitter out;
   out << root;
