@@ -11,10 +11,12 @@ sweep:
   grid:
     method: [ilpo, bco, bc, random, expert]
   cases:
-    # Per-environment step-1 settings, as in configs/<env>_ilpo.yaml. ilpo.step1_restarts: 3
-    # trains three step-1 models per seed and keeps the one with the lowest validation
-    # L_min + L_exp: one seed in five collapsed its latent policy with a single model
-    # (docs/seed_failures.md). The same runs as configs/paper/step1_restarts.yaml's restarts 3.
-    - {env.name: CartPole-v1, ilpo.epochs: 5, ilpo.normalize: false, ilpo.step1_restarts: 3}
+    # Per-environment settings, as in configs/<env>_ilpo.yaml (docs/seed_failures.md says why):
+    # ilpo.step1_restarts: 3 trains three step-1 models per seed and keeps the one with the
+    # lowest validation L_min + L_exp (a single model collapsed its latent policy in 11 of 50
+    # MountainCar seeds); CartPole's step 1 never failed, but in 3 of 50 seeds step 2's first
+    # 50 interactions taught the remap one action only, which ilpo.remap_importance_weights
+    # corrects. The ILPO runs are those of configs/paper/step1_restarts.yaml (restarts 3).
+    - {env.name: CartPole-v1, ilpo.epochs: 5, ilpo.normalize: false, ilpo.remap_importance_weights: true}
     - {env.name: Acrobot-v1, ilpo.epochs: 60, ilpo.normalize: true, ilpo.step1_restarts: 3}
     - {env.name: MountainCar-v0, ilpo.epochs: 30, ilpo.normalize: true, ilpo.step1_restarts: 3}
