@@ -4,15 +4,16 @@
 # drift from run to run. The reference runs twice, before and after `ilpo bench train`, and the
 # ratio uses the mean of its two figures.
 #
-#   scripts/bench_compare.sh [--reference PATH/TO/ref_ilpo_step1.py] [--build DIR] [--two-threads]
+#   scripts/bench_compare.sh --reference PATH/TO/ref_ilpo_step1.py [--build DIR] [--two-threads]
 #                            [--ref-steps N] [-- EXTRA ilpo bench train ARGUMENTS]
 #
-# --two-threads repeats the comparison with 2 threads for OpenMP, OpenBLAS and LibTorch;
+# The reference is a PyTorch ILPO step-1 script that this repository does not ship: pass its
+# path. --two-threads repeats the comparison with 2 threads for OpenMP, OpenBLAS and LibTorch;
 # --ref-steps sets the reference's timed steps (default 3000).
 set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-reference="$repo/../shared/bench/ref_ilpo_step1.py"
+reference=""
 build="$repo/build"
 thread_counts=(1)
 ref_steps=3000
@@ -30,6 +31,10 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 
+if [[ -z "$reference" ]]; then
+  echo "bench_compare: --reference PATH/TO/ref_ilpo_step1.py is required (the PyTorch reference step is not part of this repository)" >&2
+  exit 2
+fi
 if [[ ! -f "$reference" ]]; then
   echo "bench_compare: reference script not found at $reference (pass --reference PATH/TO/ref_ilpo_step1.py)" >&2
   exit 2

@@ -61,7 +61,7 @@ double vector_env_rate(const std::string& name, int num_envs, int threads, doubl
   return steps / elapsed;
 }
 
-/// Gymnasium's Python implementations on this machine kind (../shared/bench/README.md).
+/// Gymnasium's Python implementations, measured on this machine kind (steps per second).
 double python_reference_rate(const std::string& name) {
   if (name.rfind("CartPole", 0) == 0) return 136000;
   if (name == "Acrobot-v1") return 23000;

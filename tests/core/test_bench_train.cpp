@@ -45,7 +45,7 @@ TEST_CASE("ilpo bench train writes its figures as JSON records", "[bench_train]"
   }
   CHECK(by_key.count({"ensemble2_step1_seed_steps_per_s", "CartPole-v1"}));
   CHECK(by_key.count({"sequential_step1_seed_steps_per_s", "CartPole-v1"}));
-  // ../shared/bench/README.md counts about 32 MFLOP for the paper-layout step at CartPole sizes.
+  // The paper-layout step at CartPole sizes is about 32 MFLOP (the PyTorch reference's count).
   const double paper = by_key[{"step1_mflop_paper_layout", "CartPole-v1"}].at("value");
   CHECK(paper > 30.0);
   CHECK(paper < 34.0);

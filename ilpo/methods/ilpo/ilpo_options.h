@@ -1,6 +1,6 @@
 #pragma once
 /// Every hyperparameter of ILPO in one struct (no LibTorch here, so the runner's config layer can
-/// include it cheaply). Defaults follow the paper's vector setting and the project's DESIGN.md.
+/// include it cheaply). Defaults follow the paper's vector setting.
 
 #include <cstdint>
 #include <string>
@@ -42,7 +42,7 @@ inline LabelDistance resolve_label_distance(LabelDistance d, bool image_observat
 
 /// How the greedy policy turns π(z|s) and π_ξ(a | z, s) into an action.
 enum class LatentActing {
-  /// z* = argmax_z π(z|s), then a = argmax_a π_ξ(a | z*, s) (DESIGN.md).
+  /// z* = argmax_z π(z|s), then a = argmax_a π_ξ(a | z*, s) (the paper's rule).
   ArgmaxLatent,
   /// a = argmax_a Σ_z π(z|s) π_ξ(a | z, s): the policy π(a|s) as the mixture over latents. It
   /// differs where π(z|s) is split between latents that map to the same action, or where the
