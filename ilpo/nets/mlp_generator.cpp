@@ -20,16 +20,24 @@ MlpGeneratorImpl::MlpGeneratorImpl(const GeneratorOptions& options) : options_(o
       torch::nn::Linear(
           torch::nn::LinearOptions(options.latent_embedding, first_width).bias(false)));
   // Initialise both blocks as one Linear over the concatenation would be (bound 1/sqrt(fan_in)).
-  const double bound =
-      1.0 / std::sqrt(static_cast<double>(options.embedding + options.latent_embedding));
-  torch::NoGradGuard no_grad;
-  fc_hidden_state->weight.uniform_(-bound, bound);
-  fc_hidden_state->bias.uniform_(-bound, bound);
-  fc_hidden_latent->weight.uniform_(-bound, bound);
+  draw_first_layer([](torch::Tensor& weight, torch::Tensor& bias, int64_t fan_in, int64_t) {
+    const double bound = 1.0 / std::sqrt(static_cast<double>(fan_in));
+    weight.uniform_(-bound, bound);
+    if (bias.defined()) bias.uniform_(-bound, bound);
+  });
   if (options.state_action_layer)
     fc_state_action_out = register_module("fc_state_action_out",
                                           torch::nn::Linear(options.embedding, options.hidden));
   fc_out = register_module("fc_out", torch::nn::Linear(options.hidden, options.output_shape[0]));
+}
+
+void MlpGeneratorImpl::draw_first_layer(const LayerDraw& draw) {
+  torch::NoGradGuard no_grad;
+  const int64_t fan_in = options_.embedding + options_.latent_embedding;
+  const int64_t fan_out = fc_hidden_state->weight.size(0);
+  draw(fc_hidden_state->weight, fc_hidden_state->bias, fan_in, fan_out);
+  torch::Tensor no_bias;
+  draw(fc_hidden_latent->weight, no_bias, fan_in, fan_out);
 }
 
 torch::Tensor MlpGeneratorImpl::latent_features() const {

@@ -4,6 +4,8 @@
 /// With state_action_layer (the authors' code) the FC after the concatenation is a linear
 /// FC(embedding), then lrelu -> FC(hidden) -> lrelu -> FC(D).
 
+#include <functional>
+
 #include <torch/nn/modules/linear.h>
 
 #include "ilpo/nets/generator.h"
@@ -22,6 +24,12 @@ class MlpGeneratorImpl : public GeneratorImpl {
   torch::Tensor decode(const torch::Tensor& embedding, const torch::Tensor& latents,
                        const std::vector<torch::Tensor>& skips = {}) override;
   int64_t num_latents() const override { return options_.latents; }
+  /// Draws a layer's weight and bias (undefined when it has none) knowing the layer's fans.
+  using LayerDraw = std::function<void(torch::Tensor& weight, torch::Tensor& bias, int64_t fan_in,
+                                       int64_t fan_out)>;
+  /// Draws the first layer's two blocks as the one layer they are: fan-in embedding +
+  /// latent_embedding for both (the constructor does this with LibTorch's default bound).
+  void draw_first_layer(const LayerDraw& draw);
   const GeneratorOptions& options() const { return options_; }
 
  private:

@@ -4,6 +4,8 @@
 
 #include <torch/torch.h>
 
+#include "ilpo/nets/mlp_generator.h"
+
 namespace ilpo::nets {
 namespace {
 
@@ -20,28 +22,16 @@ constexpr double kFilterStd = 0.02;  // the authors' conv and deconv filters (pi
 void initialize_weights(torch::nn::Module& root, WeightInit init) {
   if (init == WeightInit::Default) return;
   torch::NoGradGuard no_grad;
-  // The MLP generator's first layer W [E; l] + b is stored as fc_hidden_state (W_E, b) and
-  // fc_hidden_latent (W_l): both blocks get the bound of the whole layer's fan-in.
+  const auto glorot_zero_bias = [](torch::Tensor& weight, torch::Tensor& bias, int64_t fan_in,
+                                   int64_t fan_out) {
+    glorot_uniform(weight, fan_in, fan_out);
+    if (bias.defined()) bias.zero_();
+  };
   for (const auto& item : root.named_modules("", /*include_self=*/true)) {
-    const std::string& name = item.key();
     torch::nn::Module& m = *item.value();
     if (auto* linear = m.as<torch::nn::Linear>()) {
-      int64_t fan_in = linear->weight.size(1);
-      const int64_t fan_out = linear->weight.size(0);
-      const auto ends_with = [&](const std::string& suffix) {
-        return name.size() >= suffix.size() &&
-               name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
-      };
-      if (ends_with("fc_hidden_state") || ends_with("fc_hidden_latent")) {
-        const std::string parent = name.substr(0, name.rfind('.') + 1);
-        const auto other = root.named_modules("", true);
-        const std::string sibling =
-            parent + (ends_with("fc_hidden_state") ? "fc_hidden_latent" : "fc_hidden_state");
-        if (const auto* found = other.find(sibling))
-          fan_in += (*found)->as<torch::nn::Linear>()->weight.size(1);
-      }
-      glorot_uniform(linear->weight, fan_in, fan_out);
-      if (linear->bias.defined()) linear->bias.zero_();
+      glorot_zero_bias(linear->weight, linear->bias, linear->weight.size(1),
+                       linear->weight.size(0));
     } else if (auto* conv = m.as<torch::nn::Conv2d>()) {
       conv->weight.normal_(0.0, kFilterStd);
       if (conv->bias.defined()) conv->bias.zero_();
@@ -50,6 +40,11 @@ void initialize_weights(torch::nn::Module& root, WeightInit init) {
       if (deconv->bias.defined()) deconv->bias.zero_();
     }
   }
+  // The MLP generator's first layer is stored as two column blocks: redraw them with the whole
+  // layer's fan-in (the loop above gave each block its own).
+  for (const auto& item : root.named_modules("", /*include_self=*/true))
+    if (auto* generator = item.value()->as<MlpGeneratorImpl>())
+      generator->draw_first_layer(glorot_zero_bias);
 }
 
 }  // namespace ilpo::nets
