@@ -15,7 +15,8 @@ cd "$(dirname "$0")/.."
 name=$1; shift
 config=configs/paper/$name.yaml
 [ -f "$config" ] || { echo "reproduce_figure.sh: $config does not exist" >&2; exit 2; }
-jobs=$(nproc)
+# GNU nproc honours OMP_NUM_THREADS, which users of these scripts often export as 1.
+jobs=$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc)
 out=
 quick=0
 sweep_args=()

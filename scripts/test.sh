@@ -19,7 +19,7 @@ done
 
 scripts/setup.sh --check 2>/dev/null || scripts/setup.sh --no-build
 cmake -S . -B "$build_dir" "${cmake_args[@]}" >/dev/null
-cmake --build "$build_dir" -j "$(nproc)"
+cmake --build "$build_dir" -j "$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc)"
 
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1  # small networks: one thread per process is fastest
 if [ "$build_dir" = build-sanitize ]; then
@@ -29,7 +29,7 @@ if [ "$build_dir" = build-sanitize ]; then
   export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp
   export UBSAN_OPTIONS=print_stacktrace=1
 fi
-ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)"
+ctest --test-dir "$build_dir" --output-on-failure -j "$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc)"
 if [ "$slow" = 1 ]; then
   for suite in "$build_dir"/tests/test_*; do
     [ -x "$suite" ] && "$suite" "[.slow]"

@@ -1,7 +1,8 @@
 # The paper's appendix: demonstrations from a deterministic expert (noise 0) against the noisy
 # ones of the main experiments (25% random actions), for ILPO and BCO on the three classic-control
 # environments. Without noise the demonstrations show fewer (state, next state) pairs per action.
-# Acrobot and MountainCar train 3 step-1 restarts, as in classic_control.yaml.
+# Each case's settings are classic_control.yaml's (Acrobot and MountainCar train 3 step-1
+# restarts; CartPole's remap uses importance weights).
 # Run:  scripts/reproduce_appendix_noise.sh [--quick]
 name: deterministic_demos
 demos:
@@ -13,6 +14,6 @@ sweep:
     method: [ilpo, bco]
     demos.generate.noise: [0.0, 0.25]
   cases:
-    - {env.name: CartPole-v1, ilpo.epochs: 5}
+    - {env.name: CartPole-v1, ilpo.epochs: 5, ilpo.normalize: false, ilpo.remap_importance_weights: true}
     - {env.name: Acrobot-v1, ilpo.epochs: 60, ilpo.normalize: true, ilpo.step1_restarts: 3}
     - {env.name: MountainCar-v0, ilpo.epochs: 30, ilpo.normalize: true, ilpo.step1_restarts: 3}
