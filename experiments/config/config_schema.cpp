@@ -15,6 +15,8 @@ const char* to_string(KeyType type) {
       return "bool";
     case KeyType::String:
       return "string";
+    case KeyType::Name:
+      return "name";
     case KeyType::Choice:
       return "choice";
     case KeyType::Seeds:
@@ -28,7 +30,8 @@ const char* to_string(KeyType type) {
 const std::vector<ConfigKey>& config_schema() {
   using T = KeyType;
   static const std::vector<ConfigKey> schema = {
-      {"name", T::String, "\"\"", "run name; empty: the config file's name"},
+      {"name", T::Name, "\"\"",
+       "run name, one folder name of [A-Za-z0-9._+-]; empty: the config file's name"},
       {"method",
        T::Choice,
        "ilpo",
@@ -216,6 +219,16 @@ std::string nearest_key(const std::string& path) {
   return best;
 }
 
+bool is_valid_run_name(const std::string& name) {
+  if (name.empty() || name == "." || name == "..") return false;
+  for (const char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '.' || c == '_' || c == '+' || c == '-';
+    if (!ok) return false;
+  }
+  return true;
+}
+
 std::string describe_allowed(const ConfigKey& key) {
   std::ostringstream out;
   if (!key.choices.empty()) {
@@ -239,7 +252,9 @@ std::string describe_allowed(const ConfigKey& key) {
     };
     return trim(text);
   } else if (key.type == KeyType::Seeds) {
-    out << "non-empty list of ints >= 0, or a count >= 1";
+    out << "non-empty list of distinct ints >= 0, or a count >= 1";
+  } else if (key.type == KeyType::Name) {
+    out << "letters, digits and . _ + -; not . or ..";
   }
   return out.str();
 }

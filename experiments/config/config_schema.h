@@ -14,6 +14,7 @@ enum class KeyType {
   Double,
   Bool,
   String,
+  Name,       ///< a run name: one folder name of [A-Za-z0-9._+-], not . or ..; empty allowed
   Choice,     ///< a string from `choices`
   Seeds,      ///< a list of non-negative integers, or a count N meaning 0..N-1
   StringMap,  ///< a map of string values (environment parameters)
@@ -39,6 +40,10 @@ std::string nearest_key(const std::string& path);
 
 /// "allowed" column text: a range, the choices, or empty.
 std::string describe_allowed(const ConfigKey& key);
+
+/// Whether `name` can name a run: it becomes one folder below runs/, so it must not climb out of
+/// it (`..`, `/`) or need quoting in a shell: [A-Za-z0-9._+-]+, and not `.` or `..`.
+bool is_valid_run_name(const std::string& name);
 /// The whole table, as aligned plain text or as a Markdown document (docs/config.md).
 std::string describe_schema(bool markdown);
 

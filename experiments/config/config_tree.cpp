@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
 #include "envs/input_error.h"
 
@@ -32,12 +34,49 @@ YAML::Node key_node(const YAML::Node& map, const std::string& key) {
   return {};
 }
 
+// Configs are a few kilobytes; the limit stops /dev/zero-like inputs from filling memory.
+constexpr std::uintmax_t kMaxConfigBytes = 1 << 20;
+
 std::string read_text(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  // Checked before opening: opening a FIFO for reading would block until a writer comes.
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw InputError(what + ": " + ec.message());
+  if (fs::is_directory(status))
+    throw InputError(what + ": it is a directory, expected a YAML file");
+  if (fs::exists(status) && !fs::is_regular_file(status))
+    throw InputError(what + ": not a regular file, expected a YAML file");
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(what);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::string text;
+  char buffer[16384];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxConfigBytes)
+      throw InputError(what + ": larger than " + std::to_string(kMaxConfigBytes) +
+                       " bytes, which no config is");
+  }
+  if (in.bad()) throw InputError(what + ": read error");
+  return text;
+}
+
+// yaml-cpp keeps both entries of a repeated key and a config would silently take the last.
+void check_unique_keys(const YAML::Node& node, const std::string& source) {
+  if (node.IsSequence()) {
+    for (const auto& child : node) check_unique_keys(child, source);
+  } else if (node.IsMap()) {
+    std::vector<std::string> seen;
+    for (const auto& item : node) {
+      const std::string key = item.first.IsScalar() ? item.first.Scalar() : "";
+      if (item.first.IsScalar() && std::find(seen.begin(), seen.end(), key) != seen.end())
+        throw InputError(where(source, item.first) + ": key '" + key +
+                         "' appears twice in one map");
+      seen.push_back(key);
+      check_unique_keys(item.second, source);
+    }
+  }
 }
 
 bool is_prefix_of_some_key(const std::string& prefix) {
@@ -100,11 +139,17 @@ ConfigTree ConfigTree::load(const std::string& yaml_text, const std::string& sou
                             SweepBlock sweep, std::vector<std::string> includers) {
   YAML::Node root;
   try {
-    root = YAML::Load(yaml_text);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(yaml_text);
+    for (size_t i = 1; i < documents.size(); ++i)
+      if (!documents[i].IsNull())
+        throw InputError(where(source, documents[i]) +
+                         ": a second YAML document (after '---'); a config is one document");
+    if (!documents.empty()) root = documents[0];
   } catch (const YAML::ParserException& e) {
     throw InputError(source + ":" + std::to_string(e.mark.line + 1) +
                      ": YAML syntax error: " + e.msg);
   }
+  check_unique_keys(root, source);
   if (root.IsNull()) {  // an empty file: all defaults
     ConfigTree tree;
     tree.source_ = source;
@@ -184,6 +229,12 @@ void ConfigTree::set(const std::string& key, const YAML::Node& node, const std::
       if (!node.IsScalar() && !node.IsNull())
         throw InputError(head + "expected a string, got " + scalar_text(node));
       break;
+    case KeyType::Name:
+      if (node.IsNull() || (node.IsScalar() && node.Scalar().empty())) break;
+      if (!node.IsScalar() || !is_valid_run_name(node.Scalar()))
+        throw InputError(head + "expected a run name (" + describe_allowed(k) + "), got '" +
+                         scalar_text(node) + "'");
+      break;
     case KeyType::Choice: {
       const std::string v = node.IsScalar() ? node.Scalar() : "";
       bool ok = false;
@@ -200,10 +251,15 @@ void ConfigTree::set(const std::string& key, const YAML::Node& node, const std::
           throw InputError(head + "a seed count must be >= 1, got " + scalar_text(node));
       } else if (node.IsSequence()) {
         if (node.size() == 0) throw InputError(head + "the seed list is empty");
+        std::vector<int64_t> seen;
         for (const auto& s : node) {
           int64_t v;
           if (!try_as(s, v) || v < 0)
             throw InputError(head + "seeds must be integers >= 0, got " + scalar_text(s));
+          // A seed twice would run twice and write its curve rows twice.
+          if (std::find(seen.begin(), seen.end(), v) != seen.end())
+            throw InputError(head + "seed " + std::to_string(v) + " appears twice");
+          seen.push_back(v);
         }
       } else {
         throw InputError(head + "expected a list of seeds or a count, got " + scalar_text(node));

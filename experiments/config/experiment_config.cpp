@@ -10,6 +10,10 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
   ExperimentConfig c;
   c.name = tree.get_string("name");
   if (c.name.empty()) c.name = default_name;
+  if (!is_valid_run_name(c.name))
+    throw InputError(tree.source() + ": the run name '" + c.name + "' (from the config file's " +
+                     "name) cannot name a results folder; set `name:` (" +
+                     describe_allowed(*find_key("name")) + ")");
   c.method = tree.get_string("method");
   c.seeds = tree.get_seeds("seeds");
   c.device = tree.get_string("device");

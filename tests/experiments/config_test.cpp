@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -64,7 +67,21 @@ TEST_CASE("bad configs give one line naming the file, the key and what was expec
   CHECK_THAT(error_of("ilpo: [1, 2]"), Catch::Contains("expected a map"));
   CHECK_THAT(error_of("env: {name: CartPole-v1\n"), Catch::Contains("YAML syntax error"));
   CHECK_THAT(error_of("ilpo: {normalize: maybe}"), Catch::Contains("expected true or false"));
+  CHECK_THAT(error_of("seeds: [0, 3, 0]"), Catch::Contains("seed 0 appears twice"));
+  CHECK_THAT(error_of("seeds: [18446744073709551616]"), Catch::Contains("seeds must be integers"));
+  CHECK_THAT(error_of("ilpo:\n  epochs: 3\n  epochs: 4\n"),
+             Catch::Contains("bad.yaml:3") && Catch::Contains("'epochs' appears twice"));
+  CHECK_THAT(error_of("method: ilpo\n---\nmethod: bc\n"),
+             Catch::Contains("bad.yaml:3") && Catch::Contains("second YAML document"));
+  CHECK(error_of("method: ilpo\n---\n") == "no error");  // an empty trailing document is no config
+  for (const char* name : {"../../x", "..", ".", "a/b", "a b", "x;rm"})
+    CHECK_THAT(error_of(std::string("name: '") + name + "'"),
+               Catch::Contains("key 'name'") && Catch::Contains("expected a run name"));
+  CHECK(error_of("name: cartpole_ilpo-v1.2+x") == "no error");
+  CHECK_THROWS_WITH(ilpo::config::to_experiment_config(ConfigTree(), "my config"),
+                    Catch::Contains("'my config'") && Catch::Contains("set `name:`"));
   ConfigTree tree;
+  CHECK_THROWS_WITH(tree.apply_override("seeds=[1,1]"), Catch::Contains("seed 1 appears twice"));
   CHECK_THROWS_WITH(tree.apply_override("ilpo.epochz=3"),
                     Catch::Contains("did you mean 'ilpo.epochs'"));
   CHECK_THROWS_WITH(tree.apply_override("seeds"), Catch::Contains("expected key=value"));
@@ -171,6 +188,34 @@ TEST_CASE("ilpo run rejects a bad config with exit 2 and writes nothing", "[conf
   const auto missing = run_ilpo("run " + dir.str() + "/missing.yaml --out " + out);
   CHECK(missing.status == 2);
   CHECK_THAT(missing.output, Catch::Contains("missing.yaml"));
+}
+
+TEST_CASE("a config path must be a small regular file", "[config]") {
+  TempDir dir("configpath");
+  auto error_of = [](const std::string& path) {
+    try {
+      ConfigTree::load_file(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(error_of(dir.str()), Catch::Contains("is a directory"));
+  CHECK_THAT(error_of("/dev/zero"), Catch::Contains("not a regular file"));
+  const std::string fifo = dir.str() + "/fifo.yaml";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  CHECK_THAT(error_of(fifo), Catch::Contains("not a regular file"));  // must not block
+  const std::string huge = dir.str() + "/huge.yaml";
+  std::ofstream(huge) << "# " << std::string(2 << 20, 'x') << "\n";
+  CHECK_THAT(error_of(huge), Catch::Contains("larger than"));
+  const std::string derived = dir.str() + "/derived.yaml";
+  std::ofstream(derived) << "base: " << dir.str() << "\n";
+  CHECK_THAT(error_of(derived), Catch::Contains("key 'base'") && Catch::Contains("is a directory"));
+  std::ofstream(derived) << "base: /proc/self/mem\n";
+  CHECK_THAT(error_of(derived), Catch::Contains("key 'base'") && Catch::Contains("read error"));
+  const auto r = run_ilpo("run /dev/zero --out " + dir.str() + "/out");
+  CHECK(r.status == 2);
+  CHECK_FALSE(std::filesystem::exists(dir.str() + "/out"));
 }
 
 TEST_CASE("docs/config.md is the generated key table", "[config][docs]") {
