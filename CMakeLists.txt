@@ -53,7 +53,7 @@ add_library(ilpo_core STATIC ${ILPO_CORE_SOURCES} ${ILPO_DATA_TENSOR_SOURCES})
 # libblas.so is the alternative setup.sh points at OpenBLAS, the BLAS LibTorch itself calls.
 find_path(ILPO_CBLAS_INCLUDE_DIR cblas.h PATH_SUFFIXES x86_64-linux-gnu openblas REQUIRED)
 find_library(ILPO_CBLAS_LIBRARY NAMES cblas blas openblas REQUIRED)
-target_link_libraries(ilpo_core PUBLIC ilpo_data ilpo_envs ${TORCH_LIBRARIES} spdlog::spdlog
+target_link_libraries(ilpo_core PUBLIC ilpo_data ilpo_envs ${TORCH_LIBRARIES} spdlog::spdlog ZLIB::ZLIB
   PRIVATE ${ILPO_CBLAS_LIBRARY})
 target_include_directories(ilpo_core PRIVATE ${ILPO_CBLAS_INCLUDE_DIR})
 target_precompile_headers(ilpo_core PRIVATE <torch/torch.h>)

@@ -16,6 +16,7 @@ ilpo_require(CLI11 libcli11-dev)
 ilpo_require(nlohmann_json nlohmann-json3-dev)
 ilpo_require(OpenCV libopencv-dev COMPONENTS core imgproc imgcodecs videoio)
 ilpo_require(HDF5 libhdf5-dev COMPONENTS C)
+ilpo_require(ZLIB zlib1g-dev)  # CRC-32 of checkpoint files
 if(ILPO_BUILD_TESTS)
   ilpo_require(Catch2 catch2)
 endif()

@@ -12,7 +12,7 @@ packages=(
   libtorch-dev                  # LibTorch 1.13 C++ frontend (CPU)
   libopenblas0 libopenblas-dev  # without it libtorch uses the reference BLAS: 4-5x slower
   libopencv-dev libyaml-cpp-dev libspdlog-dev libfmt-dev libhdf5-dev libcli11-dev
-  nlohmann-json3-dev catch2
+  nlohmann-json3-dev catch2 zlib1g-dev
   python3 python3-numpy python3-h5py python3-matplotlib  # interop tests and plots
   python3-torch                 # the PyTorch reference of scripts/bench_compare.sh
   slurm-wlm munge               # a local single-node Slurm for `ilpo sweep --slurm` (tests)

@@ -21,8 +21,8 @@
 #include "envs/registry.h"
 #include "envs/vector_env.h"
 #include "experiments/cli/bench_subcommands.h"
-#include "experiments/runner/atomic_file.h"
 #include "ilpo/common/seeding.h"
+#include "ilpo/data/atomic_file.h"
 #include "ilpo/ensemble/ensemble_benchmark.h"
 #include "ilpo/eval/greedy_eval.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
@@ -288,7 +288,7 @@ void write_records(const std::string& path, const std::vector<Record>& records) 
                     {"value", r.value},
                     {"unit", r.unit},
                     {"threads", r.threads}});
-  runner::write_file_atomically(path, list.dump(2) + "\n");
+  data::write_file_atomically(path, list.dump(2) + "\n");
 }
 
 }  // namespace

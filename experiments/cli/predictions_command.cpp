@@ -17,8 +17,8 @@
 #include "envs/input_error.h"
 #include "experiments/cli/checkpoint_path.h"
 #include "experiments/cli/commands.h"
-#include "experiments/runner/atomic_file.h"
 #include "ilpo/checkpoint/ilpo_checkpoint.h"
+#include "ilpo/data/atomic_file.h"
 #include "ilpo/data/image_subset.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
 #include "ilpo/methods/ilpo/latent_labeling.h"
@@ -123,7 +123,7 @@ void run_predictions(const PredictionsArgs& args) {
   }
   std::vector<uchar> png;
   if (!cv::imencode(".png", canvas, png)) throw InputError("predictions: cannot encode the PNG");
-  runner::write_file_atomically(args.out, std::string(png.begin(), png.end()));
+  data::write_file_atomically(args.out, std::string(png.begin(), png.end()));
   std::printf("wrote %s: %lld transitions x (s, s', %lld latent predictions)\n", args.out.c_str(),
               static_cast<long long>(n), static_cast<long long>(z));
 }

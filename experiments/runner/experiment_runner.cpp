@@ -14,14 +14,15 @@
 #include "envs/input_error.h"
 #include "envs/random.h"
 #include "envs/registry.h"
-#include "experiments/runner/atomic_file.h"
 #include "experiments/runner/interrupt.h"
 #include "experiments/runner/method_factory.h"
 #include "experiments/runner/progress_line.h"
 #include "experiments/runner/run_demonstrations.h"
 #include "experiments/runner/run_record.h"
 #include "experiments/runner/step1_ensemble_stage.h"
+#include "ilpo/checkpoint/ilpo_checkpoint.h"
 #include "ilpo/common/allocation_policy.h"
+#include "ilpo/data/atomic_file.h"
 #include "ilpo/eval/greedy_eval.h"
 #include "ilpo/methods/divergence.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
@@ -195,10 +196,21 @@ ResumeState find_resumable(const std::string& out_dir, const std::string& resolv
     spdlog::info("{} belongs to another config, seeds or dataset: starting afresh", record_path);
     return state;
   }
-  for (uint64_t seed : old->step1_saved_seeds)
-    if (fs::is_regular_file(fs::path(seed_dir(out_dir, seed)) /
-                            methods::IlpoMethod::kStep1CheckpointFile))
+  for (uint64_t seed : old->step1_saved_seeds) {
+    const std::string step1 =
+        (fs::path(seed_dir(out_dir, seed)) / methods::IlpoMethod::kStep1CheckpointFile).string();
+    if (!fs::is_regular_file(step1)) continue;
+    // Read once here: a damaged file would otherwise stop this and every later re-run.
+    try {
+      checkpoint::load_step1(step1);
       state.trusted_step1.push_back(seed);
+    } catch (const InputError& e) {
+      spdlog::warn(
+          "seed {}: the step 1 saved by an earlier run cannot be used ({}); training it "
+          "again",
+          seed, e.what());
+    }
+  }
   if (old->finished_seeds.empty()) return state;
   try {
     const auto rows = parse_curves_csv(read_text((fs::path(out_dir) / "curves.csv").string()));
@@ -281,10 +293,10 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
   fs::create_directories(out_dir, ec);
   if (ec) throw InputError("--out '" + out_dir + "': " + ec.message());
   const std::string record_path = (fs::path(out_dir) / "run.json").string();
-  write_file_atomically((fs::path(out_dir) / "config.yaml").string(), resolved_yaml);
+  data::write_file_atomically((fs::path(out_dir) / "config.yaml").string(), resolved_yaml);
   record.step1_saved_seeds = resume.trusted_step1;
   record.finished_seeds = resume.finished;
-  write_file_atomically(record_path, to_json(record));
+  data::write_file_atomically(record_path, to_json(record));
 
   // From here on every way out leaves run.json saying how the run ended.
   auto finish_record = [&](const std::string& status, const std::string& reason) {
@@ -292,10 +304,16 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
     record.reason = reason;
     record.ended = utc_now_iso8601();
     try {
-      write_file_atomically(record_path, to_json(record));
+      data::write_file_atomically(record_path, to_json(record));
     } catch (const std::exception& e) {
-      // Reported, but the original error is the one that explains the run's end.
-      spdlog::error("{}", e.what());
+      // On a full disk the temporary copy has no room, but rewriting the old record in place
+      // reuses its blocks; a reader that finds it cut off treats the run as unfinished.
+      try {
+        data::write_file_checked(record_path, to_json(record));
+      } catch (const std::exception&) {
+        // Reported, but the original error is the one that explains the run's end.
+        spdlog::error("{}", e.what());
+      }
     }
   };
   ExperimentResult result;
@@ -327,7 +345,7 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
             resume.trusted_step1.push_back(seed);
             record.step1_saved_seeds.push_back(seed);
           });
-      write_file_atomically(record_path, to_json(record));
+      data::write_file_atomically(record_path, to_json(record));
     }
 
     const std::string curves_path = (fs::path(out_dir) / "curves.csv").string();
@@ -358,22 +376,22 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
                                 methods::IlpoMethod::kStep1CheckpointFile) &&
             !contains(record.step1_saved_seeds, seed)) {
           record.step1_saved_seeds.push_back(seed);
-          write_file_atomically(record_path, to_json(record));
+          data::write_file_atomically(record_path, to_json(record));
         }
       };
       hooks.rows_changed = [&](const std::vector<CurveRow>& rows) {
-        write_file_atomically(curves_path, to_csv(rows));
+        data::write_file_atomically(curves_path, to_csv(rows));
       };
       const auto rows = run_one_seed(config, make, demos, seed, out_dir, result.rows, hooks);
       result.summaries.push_back(summarize(rows, result.expert_return, result.random_return));
       spdlog::info("{}", describe(result.summaries.back()));
-      write_file_atomically(summary_path, to_csv(result.summaries));
+      data::write_file_atomically(summary_path, to_csv(result.summaries));
       record.finished_seeds.push_back(seed);
-      write_file_atomically(record_path, to_json(record));
+      data::write_file_atomically(record_path, to_json(record));
     }
     // A run whose every seed was taken over still gets complete files.
-    write_file_atomically(curves_path, to_csv(result.rows));
-    write_file_atomically(summary_path, to_csv(result.summaries));
+    data::write_file_atomically(curves_path, to_csv(result.rows));
+    data::write_file_atomically(summary_path, to_csv(result.summaries));
   } catch (const Interrupted& e) {
     finish_record("interrupted", std::string(e.what()) + " during " + stage +
                                      "; run the same command again to resume");
@@ -388,7 +406,7 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
   // Unlike the error paths above, a finished run whose record cannot be written is a failure.
   record.status = "finished";
   record.ended = utc_now_iso8601();
-  write_file_atomically(record_path, to_json(record));
+  data::write_file_atomically(record_path, to_json(record));
   return result;
 }
 

@@ -13,7 +13,7 @@
 #include <stdexcept>
 
 #include "envs/input_error.h"
-#include "experiments/runner/atomic_file.h"
+#include "ilpo/data/atomic_file.h"
 
 namespace ilpo::slurm {
 
@@ -178,9 +178,9 @@ Submission write_and_submit(const SweepJob& job, const SlurmOptions& options) {
                    options.submit ? cluster_max_array_size() : kDefaultMaxArraySize);
   submission.prepare_script_path = (slurm_dir / "prepare.sbatch").string();
   submission.array_script_path = (slurm_dir / "sweep.sbatch").string();
-  runner::write_file_atomically(submission.prepare_script_path, prepare_script(job, options));
-  runner::write_file_atomically(submission.array_script_path,
-                                array_script(job, options, submission.layout));
+  data::write_file_atomically(submission.prepare_script_path, prepare_script(job, options));
+  data::write_file_atomically(submission.array_script_path,
+                              array_script(job, options, submission.layout));
   if (!options.submit || submission.layout.tasks.empty()) return submission;
   if (!on_path("sbatch"))
     throw InputError("--slurm: sbatch is not on the PATH (scripts written to " +

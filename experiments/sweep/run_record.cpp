@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "experiments/runner/atomic_file.h"
+#include "ilpo/data/atomic_file.h"
 
 namespace ilpo::sweep {
 
@@ -46,8 +46,8 @@ void write_record(const std::string& run_dir, const RunRecord& r) {
   j["ended"] = r.ended;
   j["seconds"] = r.seconds;
   j["error"] = r.error;
-  runner::write_file_atomically((std::filesystem::path(run_dir) / kRecordFile).string(),
-                                j.dump(2) + "\n");
+  data::write_file_atomically((std::filesystem::path(run_dir) / kRecordFile).string(),
+                              j.dump(2) + "\n");
 }
 
 std::string last_error_line(const std::string& log_path) {

@@ -17,11 +17,11 @@
 
 #include "envs/input_error.h"
 #include "experiments/config/experiment_config.h"
-#include "experiments/runner/atomic_file.h"
 #include "experiments/sweep/child_process.h"
 #include "experiments/sweep/file_lock.h"
 #include "experiments/sweep/shared_demonstrations.h"
 #include "experiments/sweep/sweep_merge.h"
+#include "ilpo/data/atomic_file.h"
 
 namespace ilpo::sweep {
 
@@ -87,7 +87,7 @@ void claim_directory(const Sweep& sweep, const fs::path& out) {
                        "use another --out, or delete the directory to start over");
     return;
   }
-  runner::write_file_atomically(path.string(), sweep.resolved_yaml);
+  data::write_file_atomically(path.string(), sweep.resolved_yaml);
 }
 
 class Executor {
@@ -268,7 +268,7 @@ class Executor {
       return std::nullopt;
     }
     const fs::path config_path = job.dir / kRunConfigFile;
-    runner::write_file_atomically(config_path.string(), job.config_yaml);
+    data::write_file_atomically(config_path.string(), job.config_yaml);
     Running r;
     r.job = job;
     r.start = Clock::now();

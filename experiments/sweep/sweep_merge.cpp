@@ -7,10 +7,10 @@
 #include <sstream>
 
 #include "envs/input_error.h"
-#include "experiments/runner/atomic_file.h"
 #include "experiments/runner/learning_curve.h"
 #include "experiments/sweep/file_lock.h"
 #include "experiments/sweep/run_record.h"
+#include "ilpo/data/atomic_file.h"
 
 namespace ilpo::sweep {
 
@@ -86,10 +86,10 @@ MergeResult merge_results(const Sweep& sweep, const std::string& out_dir) {
     ++result.runs;
   }
   result.curve_rows = curves.rows.size();
-  runner::write_file_atomically((fs::path(out_dir) / "curves.csv").string(),
-                                curves.to_csv(sweep.swept_keys));
-  runner::write_file_atomically((fs::path(out_dir) / "summary.csv").string(),
-                                summaries.to_csv(sweep.swept_keys));
+  data::write_file_atomically((fs::path(out_dir) / "curves.csv").string(),
+                              curves.to_csv(sweep.swept_keys));
+  data::write_file_atomically((fs::path(out_dir) / "summary.csv").string(),
+                              summaries.to_csv(sweep.swept_keys));
   return result;
 }
 

@@ -1,7 +1,9 @@
 #include "ilpo/checkpoint/ilpo_checkpoint.h"
 
 #include <filesystem>
+#include <initializer_list>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include <torch/torch.h>
@@ -30,37 +32,80 @@ struct Reader {
     if (!archive.try_read(key, v)) throw InputError(path + ": checkpoint lacks '" + key + "'");
     return v;
   }
-  int64_t integer(const std::string& key) { return value(key).toInt(); }
-  double real(const std::string& key) { return value(key).toDouble(); }
-  bool boolean(const std::string& key) { return value(key).toBool(); }
+  /// `key`'s value, which must pass `is_type` (a damaged file can hold anything under a key).
+  template <typename IsType>
+  c10::IValue typed(const std::string& key, IsType is_type, const char* expected) {
+    c10::IValue v = value(key);
+    if (!is_type(v))
+      throw InputError(path + ": damaged checkpoint: '" + key + "' is not " + expected);
+    return v;
+  }
   /// For keys added after version 1: files written before them hold `fallback`'s behaviour.
+  template <typename IsType>
+  std::optional<c10::IValue> typed_or_none(const std::string& key, IsType is_type,
+                                           const char* expected) {
+    c10::IValue v;
+    if (!archive.try_read(key, v)) return std::nullopt;
+    if (!is_type(v))
+      throw InputError(path + ": damaged checkpoint: '" + key + "' is not " + expected);
+    return v;
+  }
+  static bool is_int(const c10::IValue& v) { return v.isInt(); }
+  static bool is_real(const c10::IValue& v) { return v.isDouble(); }
+  static bool is_bool(const c10::IValue& v) { return v.isBool(); }
+  static bool is_string(const c10::IValue& v) { return v.isString(); }
+
+  int64_t integer(const std::string& key) { return typed(key, is_int, "an integer").toInt(); }
+  double real(const std::string& key) { return typed(key, is_real, "a number").toDouble(); }
+  bool boolean(const std::string& key) { return typed(key, is_bool, "a boolean").toBool(); }
+  std::string string(const std::string& key) {
+    return typed(key, is_string, "a string").toStringRef();
+  }
   bool boolean_or(const std::string& key, bool fallback) {
-    c10::IValue v;
-    return archive.try_read(key, v) ? v.toBool() : fallback;
+    const auto v = typed_or_none(key, is_bool, "a boolean");
+    return v ? v->toBool() : fallback;
   }
-  /// For keys added after version 1, as boolean_or.
   int64_t integer_or(const std::string& key, int64_t fallback) {
-    c10::IValue v;
-    return archive.try_read(key, v) ? v.toInt() : fallback;
+    const auto v = typed_or_none(key, is_int, "an integer");
+    return v ? v->toInt() : fallback;
   }
-  /// For keys added after version 1, as boolean_or.
   double real_or(const std::string& key, double fallback) {
-    c10::IValue v;
-    return archive.try_read(key, v) ? v.toDouble() : fallback;
+    const auto v = typed_or_none(key, is_real, "a number");
+    return v ? v->toDouble() : fallback;
   }
-  std::string string(const std::string& key) { return value(key).toStringRef(); }
-  /// For keys added after version 1, as boolean_or.
   std::string string_or(const std::string& key, const std::string& fallback) {
-    c10::IValue v;
-    return archive.try_read(key, v) ? v.toStringRef() : fallback;
+    const auto v = typed_or_none(key, is_string, "a string");
+    return v ? v->toStringRef() : fallback;
   }
-  std::vector<int64_t> ints(const std::string& key) { return value(key).toIntVector(); }
+  std::vector<int64_t> ints(const std::string& key) {
+    return typed(
+               key, [](const c10::IValue& v) { return v.isIntList(); }, "a list of integers")
+        .toIntVector();
+  }
+  /// A tensor whose stored bytes cover its shape.
+  torch::Tensor tensor(const std::string& key) {
+    torch::Tensor t = typed(
+                          key, [](const c10::IValue& v) { return v.isTensor(); }, "a tensor")
+                          .toTensor();
+    check_tensor(t, path, key);
+    return t;
+  }
   InputArchive nested(const std::string& key) {
     InputArchive sub;
     if (!archive.try_read(key, sub)) throw InputError(path + ": checkpoint lacks '" + key + "'");
     return sub;
   }
 };
+
+/// Runs `read`, reporting any error it meets other than ilpo::InputError as a damaged `path`.
+template <typename Read>
+auto reading(const std::string& path, Read read) {
+  try {
+    return read();
+  } catch (...) {
+    rethrow_as_damaged(path, "damaged checkpoint");
+  }
+}
 
 // --- the outcome memory <-> an archive: its thresholds and its rows as tensors
 
@@ -81,10 +126,9 @@ OutputArchive write_memory(const methods::OutcomeMemory& m) {
 }
 
 std::shared_ptr<const methods::OutcomeMemory> read_memory(Reader r) {
-  const torch::Tensor embeddings =
-      r.value("embeddings").toTensor().to(torch::kFloat32).contiguous();
-  const torch::Tensor actions = r.value("actions").toTensor().to(torch::kInt64).contiguous();
-  const torch::Tensor costs = r.value("costs").toTensor().to(torch::kFloat32).contiguous();
+  const torch::Tensor embeddings = r.tensor("embeddings").to(torch::kFloat32).contiguous();
+  const torch::Tensor actions = r.tensor("actions").to(torch::kInt64).contiguous();
+  const torch::Tensor costs = r.tensor("costs").to(torch::kFloat32).contiguous();
   const int64_t num_actions = r.integer("num_actions");
   const int64_t rows = actions.numel();
   if (embeddings.dim() != 2 || embeddings.size(0) != rows || costs.numel() != rows ||
@@ -123,6 +167,21 @@ OutputArchive write_options(const nets::LatentModelOptions& o) {
   return a;
 }
 
+/// Network sizes a damaged file could set to anything: each must be a plausible layer width.
+void check_sizes(const Reader& r, const std::string& what, std::initializer_list<int64_t> sizes,
+                 const std::vector<int64_t>& observation_shape) {
+  constexpr int64_t kMaxWidth = int64_t{1} << 20;
+  bool ok = !observation_shape.empty() && observation_shape.size() <= 3;
+  int64_t observation_size = 1;
+  for (const int64_t d : observation_shape) {
+    ok = ok && d >= 1 && d <= kMaxWidth;
+    if (ok) observation_size *= d;
+  }
+  ok = ok && observation_size <= (int64_t{1} << 26);
+  for (const int64_t size : sizes) ok = ok && size >= 0 && size <= kMaxWidth;
+  if (!ok) throw InputError(r.path + ": damaged checkpoint: '" + what + "' holds impossible sizes");
+}
+
 nets::LatentModelOptions read_latent_options(Reader r) {
   nets::LatentModelOptions o;
   o.kind = nets::parse_net_kind(r.string("kind"));
@@ -136,6 +195,9 @@ nets::LatentModelOptions read_latent_options(Reader r) {
   o.split_first_layer = r.boolean("split_first_layer");
   o.state_action_layer = r.boolean_or("state_action_layer", false);  // added later
   o.skip_connections = r.boolean_or("skip_connections", false);      // older conv models had none
+  check_sizes(r, "latent_model_options",
+              {o.latents, o.encoder_hidden, o.embedding, o.latent_embedding, o.decoder_hidden},
+              o.observation_shape);
   return o;
 }
 
@@ -166,6 +228,10 @@ nets::ActionRemapOptions read_remap_options(Reader r) {
   o.hidden1 = r.integer("hidden1");
   o.hidden2 = r.integer("hidden2");
   o.leak = r.real("leak");
+  check_sizes(r, "action_remap_options",
+              {o.latents, o.num_actions, o.encoder_hidden, o.embedding, o.latent_embedding,
+               o.hidden1, o.hidden2},
+              o.observation_shape);
   return o;
 }
 
@@ -212,13 +278,7 @@ methods::Step1Summary read_summary(Reader r) {
 // --- files
 
 InputArchive open(const std::string& path, const std::string& format) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such checkpoint file");
-  InputArchive archive;
-  try {
-    archive.load_from(path, c10::Device("cpu"));
-  } catch (const c10::Error& e) {
-    throw InputError(path + ": not a readable checkpoint: " + e.what_without_backtrace());
-  }
+  InputArchive archive = load_archive_file(path);
   Reader r{archive, path};
   c10::IValue tag;
   if (!archive.try_read("format", tag) || !tag.isString())
@@ -244,14 +304,37 @@ void write_step1_parts(OutputArchive& root, const nets::LatentModel& model,
   root.write("step1_summary", s);
 }
 
+/// Loads `key`'s weights into `module`, which was built from the checkpoint's options. LibTorch
+/// would take a stored tensor of any shape or type: each must be what the module was built with.
 template <typename ModuleHolder>
 void load_weights(ModuleHolder& module, Reader& r, const std::string& key) {
   InputArchive weights = r.nested(key);
+  struct Expected {
+    std::string name;
+    std::vector<int64_t> shape;
+    torch::ScalarType dtype;
+  };
+  std::vector<Expected> expected;
+  for (const auto& p : module->named_parameters())
+    expected.push_back({p.key(), p.value().sizes().vec(), p.value().scalar_type()});
+  for (const auto& b : module->named_buffers())
+    expected.push_back({b.key(), b.value().sizes().vec(), b.value().scalar_type()});
   try {
     module->load(weights);
   } catch (const c10::Error& e) {
     throw InputError(r.path + ": '" + key +
                      "' does not match its options: " + e.what_without_backtrace());
+  }
+  auto loaded = module->named_parameters();
+  for (const auto& b : module->named_buffers()) loaded.insert(b.key(), b.value());
+  for (const Expected& e : expected) {
+    const std::string entry = key + "." + e.name;
+    const torch::Tensor* t = loaded.find(e.name);
+    if (t == nullptr || t->sizes().vec() != e.shape || t->scalar_type() != e.dtype)
+      throw InputError(r.path + ": damaged checkpoint: '" + entry + "' is not the " +
+                       c10::toString(e.dtype) + " tensor of shape " +
+                       c10::str(c10::IntArrayRef(e.shape)) + " its options give");
+    check_tensor(*t, r.path, entry);
   }
 }
 
@@ -281,8 +364,10 @@ void save_step1(const std::string& path, const nets::LatentModel& model,
 }
 
 Step1Checkpoint load_step1(const std::string& path, const c10::Device& device) {
-  InputArchive root = open(path, kStep1Format);
-  return read_step1_parts(root, path, device);
+  return reading(path, [&] {
+    InputArchive root = open(path, kStep1Format);
+    return read_step1_parts(root, path, device);
+  });
 }
 
 void save_step2(const std::string& path, const nets::LatentModel& model,
@@ -308,26 +393,28 @@ void save_step2(const std::string& path, const nets::LatentModel& model,
 }
 
 Step2Checkpoint load_step2(const std::string& path, const c10::Device& device) {
-  InputArchive root = open(path, kStep2Format);
-  Step1Checkpoint step1 = read_step1_parts(root, path, device);
-  Reader r{root, path};
-  InputArchive options = r.nested("action_remap_options");
-  Step2Checkpoint c;
-  c.model = step1.model;
-  c.summary = step1.summary;
-  c.remap = nets::ActionRemap(read_remap_options(Reader{options, path}));
-  load_weights(c.remap, r, "action_remap");
-  c.remap->to(device);
-  c.remap->eval();
-  c.remap_updates = r.integer("remap_updates");
-  try {
-    c.acting = methods::parse_latent_acting(r.string_or("acting", "argmax_latent"));
-  } catch (const InputError& e) {
-    throw InputError(path + ": " + e.what());
-  }
-  InputArchive memory;
-  if (root.try_read("outcome_memory", memory)) c.memory = read_memory(Reader{memory, path});
-  return c;
+  return reading(path, [&] {
+    InputArchive root = open(path, kStep2Format);
+    Step1Checkpoint step1 = read_step1_parts(root, path, device);
+    Reader r{root, path};
+    InputArchive options = r.nested("action_remap_options");
+    Step2Checkpoint c;
+    c.model = step1.model;
+    c.summary = step1.summary;
+    c.remap = nets::ActionRemap(read_remap_options(Reader{options, path}));
+    load_weights(c.remap, r, "action_remap");
+    c.remap->to(device);
+    c.remap->eval();
+    c.remap_updates = r.integer("remap_updates");
+    try {
+      c.acting = methods::parse_latent_acting(r.string_or("acting", "argmax_latent"));
+    } catch (const InputError& e) {
+      throw InputError(path + ": " + e.what());
+    }
+    InputArchive memory;
+    if (root.try_read("outcome_memory", memory)) c.memory = read_memory(Reader{memory, path});
+    return c;
+  });
 }
 
 }  // namespace ilpo::checkpoint

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -15,9 +16,9 @@
 #include "child_process.h"
 #include "cli_support.h"
 #include "envs/input_error.h"
-#include "experiments/runner/atomic_file.h"
 #include "experiments/runner/learning_curve.h"
 #include "experiments/runner/run_record.h"
+#include "ilpo/data/atomic_file.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -279,8 +280,8 @@ TEST_CASE("an output directory that cannot be created is refused before anything
 TEST_CASE("checked writes report a full disk and leave no partial file behind",
           "[run][reliability]") {
   using ilpo::InputError;
-  using ilpo::runner::write_file_atomically;
-  using ilpo::runner::write_file_checked;
+  using ilpo::data::write_file_atomically;
+  using ilpo::data::write_file_checked;
   const std::string big(1 << 16, 'x');
   CHECK_THROWS_WITH(write_file_checked("/dev/full", big),
                     Catch::Contains("/dev/full") && Catch::Contains("No space left"));
@@ -301,6 +302,7 @@ TEST_CASE("checked writes report a full disk and leave no partial file behind",
 
 TEST_CASE("learning curves and summaries read back exactly as written", "[run][reliability]") {
   using namespace ilpo::runner;
+  using ilpo::data::write_file_atomically;
   std::vector<CurveRow> rows(3);
   for (size_t i = 0; i < rows.size(); ++i) {
     rows[i].env = "CartPole-v1";
@@ -333,6 +335,7 @@ TEST_CASE("learning curves and summaries read back exactly as written", "[run][r
 TEST_CASE("run records read back, and the dataset checksum follows every byte",
           "[run][reliability]") {
   using namespace ilpo::runner;
+  using ilpo::data::write_file_atomically;
   RunRecord r;
   describe_build_and_host(r);
   r.status = "interrupted";
@@ -366,4 +369,110 @@ TEST_CASE("run records read back, and the dataset checksum follows every byte",
   write_file_atomically(hdf5.string(), bytes);
   CHECK(dataset_checksum(copy.string()) != sum);
   CHECK_THROWS_AS(dataset_checksum((tmp.path / "missing").string()), ilpo::InputError);
+}
+
+namespace {
+
+/// A tmpfs of `size` mounted at `dir` for the scope's life (the tests run as root in CI).
+class SmallDisk {
+ public:
+  SmallDisk(const std::string& dir, const std::string& size) : dir_(dir) {
+    fs::create_directories(dir);
+    mounted_ =
+        std::system(
+            ("mount -t tmpfs -o size=" + size + " tmpfs " + dir + " 2>/dev/null").c_str()) == 0;
+  }
+  ~SmallDisk() {
+    if (mounted_) std::system(("umount " + dir_).c_str());
+  }
+  bool mounted() const { return mounted_; }
+
+ private:
+  std::string dir_;
+  bool mounted_ = false;
+};
+
+/// Every file below `dir` whose name holds `part`.
+std::vector<std::string> files_named(const std::string& dir, const std::string& part) {
+  std::vector<std::string> found;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
+       it.increment(ec))
+    if (it->path().filename().string().find(part) != std::string::npos)
+      found.push_back(it->path().string());
+  return found;
+}
+
+}  // namespace
+
+TEST_CASE("a full disk ends a run with status 2, no temporary file and a failed record",
+          "[run][cli][reliability]") {
+  TempDir tmp("fulldisk");
+  // From too small for the demonstrations to just too small for the second seed's checkpoints;
+  // the last fits the whole run.
+  const std::vector<std::string> sizes = {"32k", "160k", "700k", "1200k", "2m", "16m"};
+  for (const std::string& size : sizes) {
+    DYNAMIC_SECTION("a disk of " << size) {
+      const std::string disk = tmp.str() + "/disk-" + size;
+      SmallDisk mount(disk, size);
+      if (!mount.mounted()) {
+        WARN("SKIPPED: cannot mount a tmpfs here (needs root): the full-disk paths are untested");
+        return;
+      }
+      std::vector<std::string> args = {"run",
+                                       "--set",
+                                       "seeds=[0,1]",
+                                       "--set",
+                                       "ilpo.epochs=1",
+                                       "--set",
+                                       "demos.generate.steps=2000",
+                                       "--set",
+                                       "demos.cache_dir=" + disk + "/demos",
+                                       "--set",
+                                       "schedule.interactions=100",
+                                       "--set",
+                                       "schedule.eval_episodes=1",
+                                       "--out",
+                                       disk + "/out"};
+      const auto r = run_ilpo_child(args, tmp.path);
+      INFO(r.describe() << "\n" << r.err);
+      REQUIRE(r.exited);
+      CHECK((r.exit_status == 0 || r.exit_status == 2));
+      if (r.exit_status == 2) {
+        const auto errors = lines_starting_with(r.err, "ilpo: ");
+        REQUIRE(errors.size() == 1);
+        CHECK_THAT(errors[0], Catch::Contains("ilpo: error: ") && Catch::Contains(disk) &&
+                                  (Catch::Contains("No space left on device") ||
+                                   Catch::Contains("disk full")));
+      }
+      CHECK(files_named(disk, ".tmp-").empty());
+      CHECK(files_named(disk, "partial").empty());
+      if (fs::exists(disk + "/out/run.json")) {
+        const std::string status = read_json(disk + "/out/run.json")["status"];
+        CHECK(status == (r.exit_status == 0 ? "finished" : "failed"));
+      }
+    }
+  }
+}
+
+TEST_CASE("a damaged step-1 checkpoint of an unfinished seed is trained again on resume",
+          "[run][cli][reliability][resume]") {
+  TempDir tmp("damagedresume");
+  const std::string out = tmp.str() + "/out";
+  REQUIRE(run_ilpo_child(ilpo_args(tmp, out, "100"), tmp.path).exit_status == 0);
+  const std::string curves = without_wall_seconds(read_all(out + "/curves.csv"));
+  // As if the run had stopped in seed 1's step 2 with its step-1 file damaged on the way.
+  json record = read_json(out + "/run.json");
+  record["status"] = "interrupted";
+  record["finished_seeds"] = json::array({0});
+  std::ofstream(out + "/run.json") << record.dump(2);
+  const std::string step1 = out + "/seed_1/ilpo_step1.pt";
+  fs::resize_file(step1, fs::file_size(step1) / 2);
+  const auto again = run_ilpo_child(ilpo_args(tmp, out, "100"), tmp.path);
+  INFO(again.describe() << "\n" << again.err);
+  REQUIRE(again.exit_status == 0);
+  CHECK_THAT(again.out + again.err,
+             Catch::Contains("seed 1: the step 1 saved by an earlier run cannot be used") &&
+                 Catch::Contains("training it again"));
+  CHECK(without_wall_seconds(read_all(out + "/curves.csv")) == curves);
 }

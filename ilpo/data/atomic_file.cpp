@@ -1,4 +1,4 @@
-#include "experiments/runner/atomic_file.h"
+#include "ilpo/data/atomic_file.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 
 #include "envs/input_error.h"
 
-namespace ilpo::runner {
+namespace ilpo::data {
 
 void write_file_checked(const std::string& path, const std::string& contents,
                         const std::string& report_as) {
@@ -52,4 +52,4 @@ void write_file_atomically(const std::string& path, const std::string& contents)
   }
 }
 
-}  // namespace ilpo::runner
+}  // namespace ilpo::data
