@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "experiments/cli/bench_subcommands.h"
+#include "experiments/cli/cli_checks.h"
 #include "experiments/cli/commands.h"
 
 namespace ilpo::cli {
@@ -13,12 +14,11 @@ void add_bench_command(CLI::App& app) {
   auto seconds = std::make_shared<double>(1.0);
   auto num_envs = std::make_shared<int>(16);
   auto threads = std::make_shared<int>(1);
-  envs_cmd->add_option("--seconds", *seconds, "measuring time per figure")
-      ->check(CLI::PositiveNumber);
+  envs_cmd->add_option("--seconds", *seconds, "measuring time per figure")->check(kPositive);
   envs_cmd->add_option("--num-envs", *num_envs, "copies in the vectorised figure")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   envs_cmd->add_option("--threads", *threads, "worker threads of the vectorised figure")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   envs_cmd->callback([=] { bench_envs(*seconds, *num_envs, *threads); });
 
   auto* train_cmd = bench->add_subcommand(
@@ -26,13 +26,13 @@ void add_bench_command(CLI::App& app) {
   auto train = std::make_shared<TrainBenchOptions>();
   train_cmd->add_option("--json", train->json, "also write the figures as JSON records here");
   train_cmd->add_option("--threads", train->threads, "LibTorch and OpenBLAS threads")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   train_cmd->add_option("--reps", train->reps, "repetitions per figure (the median is reported)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   train_cmd->add_option("--steps", train->steps, "gradient steps or interactions per repetition")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   train_cmd->add_option("--ensemble", train->ensemble, "seeds in the ensemble figure (0: skip it)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   train_cmd
       ->add_option("--only", train->only,
                    "figure groups to run (default all): step1, conv, online, ensemble")

@@ -13,6 +13,7 @@
 
 #include "envs/env_params.h"
 #include "envs/input_error.h"
+#include "experiments/cli/cli_checks.h"
 #include "ilpo/data/collect.h"
 
 namespace ilpo::cli {
@@ -80,6 +81,7 @@ void add_collect_command(CLI::App& app) {
                   "Probability that a uniformly random action replaces the expert's")
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Episode k is reset with seed+k; seeds the noise too")
+      ->check(kSeed)
       ->capture_default_str();
   cmd->add_option("--clean-episodes", args->clean_episodes,
                   "Noise-free episodes measuring the expert's return (0: skip)")

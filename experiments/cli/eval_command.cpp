@@ -4,6 +4,7 @@
 #include "envs/input_error.h"
 #include "envs/registry.h"
 #include "experiments/cli/checkpoint_path.h"
+#include "experiments/cli/cli_checks.h"
 #include "experiments/cli/commands.h"
 #include "ilpo/eval/greedy_eval.h"
 #include "ilpo/methods/ilpo/checkpoint_policy.h"
@@ -45,9 +46,8 @@ void add_eval_command(CLI::App& app) {
       ->required();
   cmd->add_option("--env", args->env, "environment name")->required();
   cmd->add_option("--env-param", args->env_params, "key=value,... environment parameters");
-  cmd->add_option("--episodes", args->episodes, "episodes, run as one batch")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", args->seed, "episode i is reset with seed + i");
+  cmd->add_option("--episodes", args->episodes, "episodes, run as one batch")->check(kPositive);
+  cmd->add_option("--seed", args->seed, "episode i is reset with seed + i")->check(kSeed);
   cmd->add_option("--device", args->device, "cpu or cuda");
   cmd->callback([args] { run_eval(*args); });
 }

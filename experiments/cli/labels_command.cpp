@@ -15,6 +15,7 @@
 #include "envs/input_error.h"
 #include "envs/registry.h"
 #include "experiments/cli/checkpoint_path.h"
+#include "experiments/cli/cli_checks.h"
 #include "experiments/cli/commands.h"
 #include "ilpo/checkpoint/ilpo_checkpoint.h"
 #include "ilpo/common/device.h"
@@ -227,7 +228,7 @@ void add_labels_command(CLI::App& app) {
   cmd->add_option("--walk", args->walk,
                   "action indices to take after the reset, e.g. 1,1,1,5; each state on the way "
                   "is labelled too");
-  cmd->add_option("--seed", args->seed, "the episode's reset seed");
+  cmd->add_option("--seed", args->seed, "the episode's reset seed")->check(kSeed);
   cmd->add_option("--distance", args->distance, "label distance: auto, state or embedding")
       ->check(CLI::IsMember({"auto", "state", "embedding"}));
   cmd->add_option("--device", args->device, "cpu or cuda");

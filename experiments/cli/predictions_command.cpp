@@ -16,6 +16,7 @@
 #include "envs/env_spec.h"
 #include "envs/input_error.h"
 #include "experiments/cli/checkpoint_path.h"
+#include "experiments/cli/cli_checks.h"
 #include "experiments/cli/commands.h"
 #include "ilpo/checkpoint/ilpo_checkpoint.h"
 #include "ilpo/data/atomic_file.h"
@@ -142,7 +143,7 @@ void add_predictions_command(CLI::App& app) {
   cmd->add_option("--out", args->out, "PNG file to write")->required();
   cmd->add_option("--rows", args->rows, "transitions drawn, one row each (a seeded sample)")
       ->check(CLI::Range(int64_t{1}, int64_t{64}));
-  cmd->add_option("--seed", args->seed, "which transitions are sampled");
+  cmd->add_option("--seed", args->seed, "which transitions are sampled")->check(kSeed);
   cmd->add_option("--scale", args->scale, "each pixel drawn as scale x scale")
       ->check(CLI::Range(1, 8));
   cmd->add_option("--device", args->device, "cpu or cuda");

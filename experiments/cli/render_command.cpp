@@ -17,6 +17,7 @@
 #include "envs/random.h"
 #include "envs/registry.h"
 #include "experiments/cli/checkpoint_path.h"
+#include "experiments/cli/cli_checks.h"
 #include "experiments/cli/commands.h"
 #include "ilpo/methods/ilpo/checkpoint_policy.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
@@ -185,8 +186,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--env-param", args->env_params, "key=value,... environment parameters")
       ->allow_extra_args(false);
   cmd->add_option("--level", args->level, "play this level only (start_level=N, num_levels=1)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   cmd->add_option("--seed", args->seed, "reset seed (picks the level when --level is not set)")
+      ->check(kSeed)
       ->capture_default_str();
   cmd->add_option("--out", args->out, "PNG file for the first frame");
   cmd->add_option("--video", args->video,
@@ -197,13 +199,11 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--scale", args->scale, "enlarge frames by this integer factor")
       ->check(CLI::Range(1, 16))
       ->capture_default_str();
-  cmd->add_option("--fps", args->fps, "video frame rate")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  cmd->add_option("--fps", args->fps, "video frame rate")->check(kPositive)->capture_default_str();
   cmd->add_flag("--print-actions", args->print_actions,
                 "also print the episode's actions in order (the form `ilpo labels --walk` reads)");
   cmd->add_option("--max-steps", args->max_steps, "stop the video after this many steps (0: off)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kNonNegative);
   cmd->callback([args] { run_render(*args); });
 }
 

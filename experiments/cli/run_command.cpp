@@ -25,6 +25,7 @@ struct RunArgs {
   std::string config_path;
   std::vector<std::string> overrides;
   std::string out_dir;
+  bool overwrite = false;
 };
 
 /// `ilpo run`'s exit status when a method diverged (a NaN or infinite loss or return).
@@ -56,8 +57,8 @@ void run(const RunArgs& args) {
   runner::install_interrupt_handlers();
   runner::ExperimentResult result;
   try {
-    result =
-        runner::run_experiment(experiment, tree.to_yaml(), out, {args.config_path, args.overrides});
+    result = runner::run_experiment(experiment, tree.to_yaml(), out,
+                                    {args.config_path, args.overrides, args.overwrite});
   } catch (const runner::Interrupted& e) {
     std::fprintf(stderr,
                  "ilpo: %s: complete rows kept in %s; run the same command again to resume\n",
@@ -100,6 +101,9 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--set", args->overrides,
                   "override a key: --set ilpo.epochs=3 --set seeds=[1,2]");
   cmd->add_option("--out", args->out_dir, "results directory (default runs/NAME)");
+  cmd->add_flag("--overwrite", args->overwrite,
+                "remove the results of another config, seeds or dataset in --out first (without: "
+                "refused; the same config resumes)");
   cmd->callback([args] { run(*args); });
 
   auto* config_cmd = app.add_subcommand("config", "experiment config keys");

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "envs/input_error.h"
+#include "experiments/cli/cli_checks.h"
 #include "experiments/cli/commands.h"
 #include "experiments/slurm/slurm_job.h"
 #include "experiments/sweep/run_record.h"
@@ -146,7 +147,7 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--set", args->overrides,
                   "override a base key: --set ilpo.epochs=3; --set seeds=5 replaces sweep.seeds");
   cmd->add_option("--jobs,-j", args->jobs, "runs at once, each a single-threaded process")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   cmd->add_option("--out", args->out_dir, "sweep directory (default runs/NAME)");
   cmd->add_option("--shard", args->shard, "run only runs with index % n == i (i/n, 0-based)");
   cmd->add_flag("--dry-run", args->dry_run, "list the runs (id and overrides) and exit");
@@ -158,11 +159,11 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--time", args->slurm_options.time, "--slurm: time limit per task (HH:MM:SS)");
   cmd->add_option("--cpus-per-task", args->slurm_options.cpus_per_task,
                   "--slurm: cores per task (also its --jobs)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   cmd->add_option("--mem", args->slurm_options.mem, "--slurm: memory per task (e.g. 4G)");
   cmd->add_option("--max-parallel", args->slurm_options.max_parallel,
                   "--slurm: at most K array tasks at once (%K)")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   cmd->add_option("--sbatch-arg", args->slurm_options.sbatch_args,
                   "--slurm: extra #SBATCH line, e.g. --sbatch-arg=--qos=low");
   cmd->add_flag("--no-submit", args->no_submit, "--slurm: only write the scripts");

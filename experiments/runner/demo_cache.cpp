@@ -1,9 +1,5 @@
 #include "experiments/runner/demo_cache.h"
 
-#include <fcntl.h>
-#include <sys/file.h>
-#include <unistd.h>
-
 #include <filesystem>
 #include <sstream>
 
@@ -11,29 +7,11 @@
 
 #include "envs/input_error.h"
 #include "ilpo/data/collect.h"
+#include "ilpo/data/file_lock.h"
 
 namespace ilpo::runner {
 
 namespace {
-/// Holds flock() on a file for its lifetime.
-class FileLock {
- public:
-  explicit FileLock(const std::string& path) {
-    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT, 0644);
-    if (fd_ < 0) throw InputError(path + ": cannot create lock file");
-    ::flock(fd_, LOCK_EX);
-  }
-  ~FileLock() {
-    ::flock(fd_, LOCK_UN);
-    ::close(fd_);
-  }
-  FileLock(const FileLock&) = delete;
-  FileLock& operator=(const FileLock&) = delete;
-
- private:
-  int fd_ = -1;
-};
-
 std::string format_number(double v) {
   std::ostringstream out;
   out << v;
@@ -54,8 +32,12 @@ std::string demo_cache_name(const config::EnvConfig& env, const config::DemoConf
 std::string resolve_demonstrations(const config::ExperimentConfig& config) {
   namespace fs = std::filesystem;
   if (!config.demos.path.empty()) {
-    if (!fs::is_directory(config.demos.path))
-      throw InputError("demos.path '" + config.demos.path + "': no such dataset directory");
+    std::error_code ec;  // a symbolic link loop is an error code, not an exception
+    if (!fs::is_directory(config.demos.path, ec))
+      throw InputError("demos.path '" + config.demos.path + "': " +
+                       (ec && ec != std::errc::no_such_file_or_directory
+                            ? ec.message()
+                            : "no such dataset directory"));
     return config.demos.path;
   }
   std::error_code ec;
@@ -63,7 +45,7 @@ std::string resolve_demonstrations(const config::ExperimentConfig& config) {
   if (ec) throw InputError("demos.cache_dir '" + config.demos.cache_dir + "': " + ec.message());
   const std::string dir =
       (fs::path(config.demos.cache_dir) / demo_cache_name(config.env, config.demos)).string();
-  FileLock lock(dir + ".lock");
+  const data::FileLock lock = data::FileLock::acquire(dir + ".lock");
   // The writer renames a complete dataset into place, so a directory that exists is complete.
   if (fs::is_directory(dir)) return dir;
   spdlog::info("generating demonstrations: {} ({} steps, noise {})", dir, config.demos.steps,

@@ -23,6 +23,7 @@
 #include "ilpo/checkpoint/ilpo_checkpoint.h"
 #include "ilpo/common/allocation_policy.h"
 #include "ilpo/data/atomic_file.h"
+#include "ilpo/data/file_lock.h"
 #include "ilpo/eval/greedy_eval.h"
 #include "ilpo/methods/divergence.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
@@ -41,6 +42,8 @@ using seed_streams::kTrainEnv;
 
 /// Episodes that pin down the score's two anchors (R_random, R_expert).
 constexpr int kReferenceEpisodes = 100;
+/// Held while a run writes its results directory (a sweep's own lock there is running.lock).
+constexpr const char* kRunLockFile = "run.lock";
 
 using Clock = std::chrono::steady_clock;
 
@@ -185,15 +188,31 @@ struct ResumeState {
   std::vector<RunSummary> summaries;    ///< of the finished seeds only
 };
 
+/// The files a run writes in its results directory (and nothing else a sweep keeps there).
+void remove_run_files(const std::string& out_dir) {
+  std::error_code ec;
+  for (const char* name : {"config.yaml", "run.json", "curves.csv", "summary.csv"})
+    fs::remove(fs::path(out_dir) / name, ec);
+  for (const auto& entry : fs::directory_iterator(out_dir, ec))
+    if (entry.is_directory() && entry.path().filename().string().rfind("seed_", 0) == 0)
+      fs::remove_all(entry.path(), ec);
+}
+
 ResumeState find_resumable(const std::string& out_dir, const std::string& resolved_yaml,
-                           const RunRecord& fresh) {
+                           const RunRecord& fresh, bool overwrite) {
   ResumeState state;
   const std::string record_path = (fs::path(out_dir) / "run.json").string();
   const auto old = read_run_record(record_path);
   if (!old) return state;
   if (read_text((fs::path(out_dir) / "config.yaml").string()) != resolved_yaml ||
       old->seeds != fresh.seeds || old->dataset_checksum != fresh.dataset_checksum) {
-    spdlog::info("{} belongs to another config, seeds or dataset: starting afresh", record_path);
+    if (!overwrite)
+      throw InputError("--out '" + out_dir + "' holds the results of another config, seeds or " +
+                       "dataset (" + record_path + "); choose another --out, or add --overwrite " +
+                       "to remove them first");
+    spdlog::warn("{}: removing the results of another config, seeds or dataset (--overwrite)",
+                 out_dir);
+    remove_run_files(out_dir);
     return state;
   }
   for (uint64_t seed : old->step1_saved_seeds) {
@@ -247,11 +266,15 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
     return envs::make_env(config.env.name, config.env.params);
   };
   const envs::EnvSpec spec = make()->spec();
-  // Found here rather than when the seed's step 1 starts, so that no results are written.
-  if (config.method == "ilpo" && !config.ilpo.step1_checkpoint.empty() &&
-      !fs::is_regular_file(config.ilpo.step1_checkpoint))
-    throw InputError("ilpo.step1_checkpoint '" + config.ilpo.step1_checkpoint +
-                     "': no such checkpoint file");
+  // Read here rather than when the seed's step 1 starts, so that a missing or damaged file is
+  // refused before any result is written.
+  if (config.method == "ilpo" && !config.ilpo.step1_checkpoint.empty()) {
+    try {
+      checkpoint::load_step1(config.ilpo.step1_checkpoint);
+    } catch (const InputError& e) {
+      throw InputError(std::string("ilpo.step1_checkpoint: ") + e.what());
+    }
+  }
 
   RunRecord record;
   record.started = utc_now_iso8601();
@@ -288,10 +311,17 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
   }
   throw_if_interrupted();  // nothing written yet: nothing to record
 
-  ResumeState resume = find_resumable(out_dir, resolved_yaml, record);
+  // One run writes a results directory at a time: two would mix their files.
+  const std::string lock_path = (fs::path(out_dir) / kRunLockFile).string();
+  const std::string busy = "--out '" + out_dir + "': another ilpo run is writing it now (" +
+                           lock_path + " is locked); wait for it or choose another --out";
+  if (data::FileLock::is_held_elsewhere(lock_path)) throw InputError(busy);
+  ResumeState resume = find_resumable(out_dir, resolved_yaml, record, context.overwrite);
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw InputError("--out '" + out_dir + "': " + ec.message());
+  const data::FileLock lock = data::FileLock::try_acquire(lock_path);
+  if (!lock.held()) throw InputError(busy);
   const std::string record_path = (fs::path(out_dir) / "run.json").string();
   data::write_file_atomically((fs::path(out_dir) / "config.yaml").string(), resolved_yaml);
   record.step1_saved_seeds = resume.trusted_step1;

@@ -27,8 +27,11 @@
 ///     start; its partial rows are dropped.
 /// ILPO's step 2 draws only from its own seeded streams (exploration, replay) and its networks
 /// are initialised before step 1, so a resumed seed's curve equals an uninterrupted one in every
-/// column but wall_seconds. Anything else in the directory (no run.json, another config, a
-/// damaged record or CSV) starts afresh and trusts none of the old checkpoints.
+/// column but wall_seconds. A step-1 checkpoint that does not load is trained again. A directory
+/// whose run.json belongs to another config, seeds or dataset is refused (exit 2) unless
+/// RunContext::overwrite, which removes that run's files first; one without a readable run.json
+/// starts afresh and trusts none of the old checkpoints. While a run writes its directory it
+/// holds DIR/run.lock, and a second run into the same directory is refused.
 
 #include <cstdint>
 #include <string>
@@ -51,6 +54,8 @@ struct ExperimentResult {
 struct RunContext {
   std::string source_config_path;  ///< "" for the built-in defaults
   std::vector<std::string> overrides;
+  /// Results of another config in the output directory are removed first instead of refused.
+  bool overwrite = false;
 };
 
 /// `resolved_yaml` is written as config.yaml. Throws ilpo::InputError for bad input (datasets,

@@ -18,10 +18,10 @@
 #include "envs/input_error.h"
 #include "experiments/config/experiment_config.h"
 #include "experiments/sweep/child_process.h"
-#include "experiments/sweep/file_lock.h"
 #include "experiments/sweep/shared_demonstrations.h"
 #include "experiments/sweep/sweep_merge.h"
 #include "ilpo/data/atomic_file.h"
+#include "ilpo/data/file_lock.h"
 
 namespace ilpo::sweep {
 
@@ -48,7 +48,7 @@ struct Job {
 struct Running {
   pid_t pid = -1;
   Job job;
-  FileLock lock;
+  data::FileLock lock;
   Clock::time_point start;
   std::string started;
 };
@@ -75,7 +75,7 @@ void claim_directory(const Sweep& sweep, const fs::path& out) {
   std::error_code ec;
   fs::create_directories(out / "runs", ec);
   if (ec) throw InputError("--out '" + out.string() + "': " + ec.message());
-  const FileLock lock = FileLock::acquire((out / "merge.lock").string());
+  const data::FileLock lock = data::FileLock::acquire((out / "merge.lock").string());
   const fs::path path = out / "sweep.yaml";
   if (fs::exists(path)) {
     std::ifstream in(path);
@@ -235,7 +235,7 @@ class Executor {
   /// Starts `job`'s process, or settles it without one (finished elsewhere, blocked, busy).
   std::optional<Running> start(Job& job, std::deque<Job>& queue) {
     fs::create_directories(job.dir);
-    FileLock lock = FileLock::try_acquire((job.dir / kLockFile).string());
+    data::FileLock lock = data::FileLock::try_acquire((job.dir / kLockFile).string());
     if (!lock.held()) {
       if (!job.is_run) {
         // Another sweep process trains this step 1 now: wait for it, it is needed here too.
@@ -273,7 +273,9 @@ class Executor {
     r.job = job;
     r.start = Clock::now();
     r.started = utc_now();
-    r.pid = start_child({"run", config_path.string(), "--out", job.dir.string()},
+    // --overwrite: sweep.yaml already ties this directory to this sweep, and a run's resolved
+    // config changes only when ilpo itself gains keys; its unfinished results are redone then.
+    r.pid = start_child({"run", config_path.string(), "--out", job.dir.string(), "--overwrite"},
                         (job.dir / kLogFile).string());
     r.lock = std::move(lock);
     return r;

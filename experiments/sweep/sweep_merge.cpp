@@ -8,9 +8,9 @@
 
 #include "envs/input_error.h"
 #include "experiments/runner/learning_curve.h"
-#include "experiments/sweep/file_lock.h"
 #include "experiments/sweep/run_record.h"
 #include "ilpo/data/atomic_file.h"
+#include "ilpo/data/file_lock.h"
 
 namespace ilpo::sweep {
 
@@ -74,7 +74,7 @@ std::string csv_field(const std::string& text) {
 }
 
 MergeResult merge_results(const Sweep& sweep, const std::string& out_dir) {
-  const FileLock lock = FileLock::acquire((fs::path(out_dir) / "merge.lock").string());
+  const data::FileLock lock = data::FileLock::acquire((fs::path(out_dir) / "merge.lock").string());
   Table curves, summaries;
   MergeResult result;
   for (const auto& run : sweep.runs) {

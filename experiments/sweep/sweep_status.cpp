@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "envs/input_error.h"
-#include "experiments/sweep/file_lock.h"
 #include "experiments/sweep/run_record.h"
+#include "ilpo/data/file_lock.h"
 
 namespace ilpo::sweep {
 
@@ -39,7 +39,7 @@ SweepStatus read_status(const std::string& out_dir) {
     RunStatus s;
     s.run = &run;
     const auto record = read_record(dir.string());
-    if (FileLock::is_held_elsewhere((dir / kLockFile).string())) {
+    if (data::FileLock::is_held_elsewhere((dir / kLockFile).string())) {
       s.state = RunState::Running;
     } else if (record) {
       s.state = record->ok() ? RunState::Finished : RunState::Failed;

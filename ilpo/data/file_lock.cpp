@@ -1,4 +1,4 @@
-#include "experiments/sweep/file_lock.h"
+#include "ilpo/data/file_lock.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -9,7 +9,7 @@
 
 #include "envs/input_error.h"
 
-namespace ilpo::sweep {
+namespace ilpo::data {
 
 namespace {
 int open_lock_file(const std::string& path) {
@@ -71,4 +71,4 @@ void FileLock::release() {
   fd_ = -1;
 }
 
-}  // namespace ilpo::sweep
+}  // namespace ilpo::data

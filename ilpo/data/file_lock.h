@@ -5,7 +5,7 @@
 
 #include <string>
 
-namespace ilpo::sweep {
+namespace ilpo::data {
 
 class FileLock {
  public:
@@ -32,4 +32,4 @@ class FileLock {
   int fd_ = -1;
 };
 
-}  // namespace ilpo::sweep
+}  // namespace ilpo::data

@@ -222,7 +222,7 @@ TEST_CASE("an ILPO run interrupted in step 2 resumes to the curves of an uninter
   CHECK(read_json(cut + "/run.json")["status"] == "finished");
 }
 
-TEST_CASE("a finished run is not run again; another config in the same directory starts afresh",
+TEST_CASE("a finished run is not run again; another config in the same directory is refused",
           "[run][cli][reliability][resume]") {
   TempDir tmp("rerun");
   const std::string out = tmp.str() + "/out";
@@ -233,10 +233,33 @@ TEST_CASE("a finished run is not run again; another config in the same directory
   CHECK_THAT(again.out, Catch::Contains("seed 4: finished by an earlier run"));
   CHECK(read_all(out + "/curves.csv") == first);  // wall_seconds included: rows taken over
 
+  // Another config would throw the finished results away: refused, and nothing is touched.
   const auto other = run_ilpo_child(random_args(out, "150"), tmp.path);
-  REQUIRE(other.exit_status == 0);
-  CHECK_THAT(other.out, !Catch::Contains("finished by an earlier run"));
+  CHECK(other.exit_status == 2);
+  CHECK_THAT(other.err, Catch::Contains("holds the results of another config") &&
+                            Catch::Contains("--overwrite"));
+  CHECK(read_all(out + "/curves.csv") == first);
+  std::vector<std::string> args = random_args(out, "150");
+  args.push_back("--overwrite");
+  const auto replaced = run_ilpo_child(args, tmp.path);
+  REQUIRE(replaced.exit_status == 0);
+  CHECK_THAT(replaced.out, !Catch::Contains("finished by an earlier run"));
   CHECK_THAT(read_all(out + "/curves.csv"), Catch::Contains("\nCartPole-v1,random,4,150,"));
+}
+
+TEST_CASE("a second run into a directory another run is writing is refused",
+          "[run][cli][reliability]") {
+  TempDir tmp("sharedout");
+  const std::string out = tmp.str() + "/out";
+  IlpoChild first(ilpo_args(tmp, out, "2000"), tmp.path);
+  REQUIRE(wait_until([&] { return fs::exists(out + "/run.json"); }, first, 120));
+  const auto second = run_ilpo_child(random_args(out, "100"), tmp.path);
+  CHECK(second.exit_status == 2);
+  CHECK_THAT(second.err, Catch::Contains("another ilpo run is writing it now"));
+  first.send(SIGTERM);
+  const ChildResult r = first.wait();
+  CHECK(r.exit_status == 143);
+  CHECK_FALSE(fs::exists(out + "/seed_3"));  // the second run wrote nothing
 }
 
 TEST_CASE("a diverging step 1 stops the run with status 3 and a diverged record",
@@ -475,4 +498,33 @@ TEST_CASE("a damaged step-1 checkpoint of an unfinished seed is trained again on
              Catch::Contains("seed 1: the step 1 saved by an earlier run cannot be used") &&
                  Catch::Contains("training it again"));
   CHECK(without_wall_seconds(read_all(out + "/curves.csv")) == curves);
+}
+
+TEST_CASE("command-line numbers and link loops are refused with one line and exit 2",
+          "[cli][reliability]") {
+  TempDir tmp("cliargs");
+  const std::string loop = tmp.str() + "/loop";
+  fs::create_symlink(loop, loop);
+  struct Case {
+    std::string args, expect;
+  };
+  const std::vector<Case> cases = {
+      {"sweep " + std::string(ILPO_TEST_DATA_DIR) + "/../../configs/paper/classic_control.yaml " +
+           "--dry-run --jobs 0",
+       "expected a number > 0"},
+      {"eval x.pt --env CartPole-v1 --episodes 0", "expected a number > 0"},
+      {"eval x.pt --env CartPole-v1 --seed -1", "expected a seed"},
+      {"eval x.pt --env CartPole-v1 --seed 18446744073709551616", "expected a seed"},
+      {"eval " + loop + " --env CartPole-v1", "Too many levels of symbolic links"},
+      {"run --set demos.path=" + loop + " --out " + tmp.str() + "/out", "symbolic links"},
+      {"run --set ilpo.step1_checkpoint=" + loop + " --out " + tmp.str() + "/out",
+       "symbolic links"},
+  };
+  for (const Case& c : cases) {
+    const auto r = run_ilpo(c.args);
+    INFO(c.args << "\n" << r.output);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, Catch::Contains(c.expect));
+  }
+  CHECK_FALSE(fs::exists(tmp.str() + "/out"));
 }
