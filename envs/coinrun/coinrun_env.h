@@ -2,9 +2,9 @@
 /// CoinRun as an ilpo environment: procedurally generated platformer levels (coinrun_level.h),
 /// procgen's physics (coinrun_sim.h), observed as uint8 RGB images (coinrun_render.h).
 ///
-/// Episode (shared/coinrun.md): reward 10 and termination on touching the coin; termination
-/// with reward 0 on touching lava, a saw or an enemy, or leaving the world; truncation after
-/// 1000 steps. Each reset picks level_seed = start_level + uniform_int(num_levels) from the
+/// Episode (procgen's src/games/coinrun.cpp): reward 10 and termination on touching the coin;
+/// termination with reward 0 on touching lava, a saw or an enemy, or leaving the world; truncation
+/// after 1000 steps. Each reset picks level_seed = start_level + uniform_int(num_levels) from the
 /// env's RNG (num_levels 0: any seed in [0, 2^31 - 1)), so (start_level, num_levels) selects a
 /// fixed set of levels.
 

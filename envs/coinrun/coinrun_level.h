@@ -2,10 +2,10 @@
 /// CoinRun level generation: a pure function from a level seed to an immutable level.
 ///
 /// Follows procgen's `generate_coin_to_the_right` (openai/procgen src/games/coinrun.cpp) as
-/// summarised in shared/coinrun.md: a 64x64 tile grid framed by walls, a run of ground sections
-/// rising and falling by at most kMaxDy, pits at most kMaxDx wide holding lava, saws or enemies,
-/// saws, walking enemies and one-way crate stacks on flat ground, and the coin at the end.
-/// randn(n) is `std::mt19937() % n` on a generator seeded with the level seed, drawn in
+/// summarised from procgen's src/games/coinrun.cpp: a 64x64 tile grid framed by walls, a run of
+/// ground sections rising and falling by at most kMaxDy, pits at most kMaxDx wide holding lava,
+/// saws or enemies, saws, walking enemies and one-way crate stacks on flat ground, and the coin at
+/// the end. randn(n) is `std::mt19937() % n` on a generator seeded with the level seed, drawn in
 /// procgen's order. Levels are not bit-identical to procgen's, whose stream also holds draws
 /// that depend on its art assets (backgrounds, crate and enemy sprite themes).
 

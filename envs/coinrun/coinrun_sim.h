@@ -2,7 +2,7 @@
 /// CoinRun simulation: the dynamic state of one episode and the step function, separate from
 /// level generation and rendering.
 ///
-/// Physics from shared/coinrun.md (which summarises procgen's src/games/coinrun.cpp and
+/// Physics from procgen's src/games/coinrun.cpp (and
 /// src/basic-abstract-game.cpp): velocity mixing with `mixrate` (scaled by `air_control` in the
 /// air), jumps only from support, gravity, movement in sub-steps that snap to tile edges, crates
 /// as one-way platforms, enemies that walk and turn at walls and barriers. Arithmetic is float32,

@@ -66,7 +66,8 @@ double python_reference_rate(const std::string& name) {
   if (name.rfind("CartPole", 0) == 0) return 136000;
   if (name == "Acrobot-v1") return 23000;
   if (name == "MountainCar-v0") return 63000;
-  if (name == "CoinRun") return 25000;  // procgen's own C++ CoinRun at 64x64 (shared/coinrun.md)
+  if (name == "CoinRun")
+    return 25000;  // procgen's own C++ CoinRun at 64x64 (procgen's src/games/coinrun.cpp)
   return 0;
 }
 
@@ -86,7 +87,7 @@ void bench_envs(double seconds, int num_envs, int threads) {
   }
   std::printf(
       "(single-threaded unless stated; random actions; gym-py figures from "
-      "shared/bench/README.md)\n");
+      "Gymnasium's Python environments measured on this machine kind, 2026-12)\n");
 }
 
 }  // namespace ilpo::cli

@@ -1,5 +1,5 @@
 // CoinRun physics on hand-made levels: gravity, landing, walls, the jump, crates, hazards,
-// enemies (constants and rules of shared/coinrun.md).
+// enemies (constants and rules of procgen's src/games/coinrun.cpp).
 #include <catch2/catch.hpp>
 
 #include "envs/coinrun/coinrun_sim.h"
