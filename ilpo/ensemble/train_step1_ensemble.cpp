@@ -50,10 +50,7 @@ std::vector<TrainedStep1> train_step1_ensemble(const methods::IlpoOptions& base,
   for (uint64_t seed : seeds) {
     // As IlpoMethod's constructor: seed, then the latent model is the first thing drawn.
     common::seed_torch(seed);
-    nets::LatentModel model(model_options);
-    nets::initialize_weights(*model, base.init);
-    model->to(device);
-    models.push_back(model);
+    models.push_back(nets::make_network<nets::LatentModel>(model_options, base.init, device));
     shuffle_seeds.push_back(envs::derive_seed(seed, seed_streams::kIlpoShuffle));
   }
   methods::Step1Options options;

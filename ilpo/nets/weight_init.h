@@ -32,4 +32,15 @@ inline WeightInit parse_weight_init(const std::string& name) {
 /// blocks (the MLP generator's first layer) is drawn as the one layer it is.
 void initialize_weights(torch::nn::Module& root, WeightInit init);
 
+/// A network as every trainer builds one: constructed from `options` (LibTorch's generator
+/// draws its default weights), re-drawn with `init`, then moved to `device`. The draws happen in
+/// that order, so a seeded generator gives the same network wherever it is built.
+template <typename ModuleHolder, typename Options, typename Device>
+ModuleHolder make_network(const Options& options, WeightInit init, const Device& device) {
+  ModuleHolder network(options);
+  initialize_weights(*network, init);
+  network->to(device);
+  return network;
+}
+
 }  // namespace ilpo::nets

@@ -89,9 +89,7 @@ IlpoMethod::IlpoMethod(IlpoOptions options, envs::EnvSpec spec,
   if (images_) model_options.latent_embedding = kConvLatentEmbedding;
   model_options.skip_connections = options_.skip_connections;
   model_options.state_action_layer = options_.state_action_layer;
-  model_ = nets::LatentModel(model_options);
-  nets::initialize_weights(*model_, options_.init);
-  model_->to(device_);
+  model_ = nets::make_network<nets::LatentModel>(model_options, options_.init, device_);
 
   nets::ActionRemapOptions remap_options;
   remap_options.kind = options_.net_kind;
@@ -102,9 +100,7 @@ IlpoMethod::IlpoMethod(IlpoOptions options, envs::EnvSpec spec,
     remap_options.latent_embedding = kConvLatentEmbedding;
     remap_options.hidden1 = remap_options.hidden2 = kConvRemapHidden;
   }
-  remap_ = nets::ActionRemap(remap_options);
-  nets::initialize_weights(*remap_, options_.init);
-  remap_->to(device_);
+  remap_ = nets::make_network<nets::ActionRemap>(remap_options, options_.init, device_);
 }
 
 void IlpoMethod::train_offline() {
@@ -196,9 +192,8 @@ void IlpoMethod::train_step1_with_restarts() {
     const uint64_t restart_seed = envs::derive_seed(
         envs::derive_seed(options_.seed, seed_streams::kIlpoRestart), static_cast<uint64_t>(r));
     common::seed_torch(restart_seed);
-    nets::LatentModel candidate(model_->options());
-    nets::initialize_weights(*candidate, options_.init);
-    candidate->to(device_);
+    nets::LatentModel candidate =
+        nets::make_network<nets::LatentModel>(model_->options(), options_.init, device_);
     const Step1Summary summary =
         train_step1(candidate, envs::derive_seed(shuffle, static_cast<uint64_t>(r)));
     spdlog::info("ilpo step 1: restart {}/{} held-out L_min + L_exp {:.5f}", r + 1, restarts,
