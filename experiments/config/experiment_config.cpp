@@ -3,6 +3,8 @@
 #include "envs/experts/expert.h"
 #include "envs/input_error.h"
 #include "envs/registry.h"
+#include "ilpo/common/device.h"
+#include "ilpo/methods/observation_fit.h"
 
 namespace ilpo::config {
 
@@ -22,14 +24,16 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
 
   c.env.name = tree.get_string("env.name");
   c.env.params = tree.get_map("env.params");
+  envs::EnvSpec spec;
   try {
     const auto env = envs::make_env(c.env.name, c.env.params);  // validates name and parameters
+    spec = env->spec();
     c.demos.expert = tree.get_string("demos.generate.expert");
     c.demos.path = tree.get_string("demos.path");
     // The expert must exist when it acts (method expert) or generates demonstrations.
     const bool uses_demos = c.method == "ilpo" || c.method == "bc" || c.method == "bco";
     const bool generates = c.demos.path.empty() && uses_demos;
-    if (generates || c.method == "expert") envs::make_expert(c.demos.expert, env->spec());
+    if (generates || c.method == "expert") envs::make_expert(c.demos.expert, spec);
   } catch (const InputError& e) {
     throw InputError(tree.source() + ": " + e.what());
   }
@@ -95,11 +99,29 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
   bco.threads = c.threads;
   bco.device = c.device;
 
-  // Only the chosen method's options must hold together; the others are never used.
+  // Only the chosen method's options must hold together; the others are never used. Checked
+  // here, with the environment and the device, so that a run refuses them before it generates
+  // demonstrations or writes anything.
   try {
-    if (c.method == "bc") methods::validate(c.bc);
-    if (c.method == "bco") methods::validate(c.bco);
-    if (c.method == "ilpo") methods::validate(c.ilpo);
+    common::resolve_device(c.device);
+    if (c.method == "bc") {
+      methods::validate(c.bc);
+      methods::check_observation_fit("bc", c.bc.net_kind, c.bc.normalise, spec);
+    }
+    if (c.method == "bco") {
+      methods::validate(c.bco);
+      methods::check_observation_fit("bco", c.bco.net_kind, c.bco.normalise, spec);
+    }
+    if (c.method == "ilpo") {
+      methods::validate(c.ilpo);
+      methods::check_observation_fit("ilpo", c.ilpo.net_kind, c.ilpo.normalise, spec);
+      // Generated demonstrations hold at most `steps` transitions (the validation episodes are
+      // drawn from them); a dataset file is counted when the run loads it.
+      if (c.demos.path.empty() && c.ilpo.step1_batch_size > c.demos.steps)
+        throw InputError("ilpo.batch_size: " + std::to_string(c.ilpo.step1_batch_size) +
+                         " is more than the " + std::to_string(c.demos.steps) +
+                         " transitions that demos.generate.steps generates");
+    }
     if (c.method == "ilpo" && c.ilpo.outcome_memory && c.demos.validation_fraction <= 0.0)
       throw InputError(
           "ilpo.outcome_memory: needs validation demonstrations to set its thresholds, and "

@@ -1,13 +1,17 @@
 #include "experiments/runner/experiment_runner.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
 #include <map>
 #include <sstream>
+
+#include <unistd.h>
 
 #include <spdlog/spdlog.h>
 
@@ -180,6 +184,21 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
   return rows;
 }
 
+/// Throws InputError unless `dir` is a directory this process can write, or can be created:
+/// its nearest existing ancestor must then be a writable directory.
+void check_writable_directory(const std::string& dir) {
+  fs::path existing = fs::absolute(dir);
+  std::error_code ec;
+  while (!fs::exists(existing, ec) && existing.has_parent_path() &&
+         existing != existing.parent_path())
+    existing = existing.parent_path();
+  if (!fs::is_directory(existing, ec))
+    throw InputError("--out '" + dir + "': " + existing.string() + " is not a directory");
+  if (::access(existing.c_str(), W_OK | X_OK) != 0)
+    throw InputError("--out '" + dir + "': cannot write in " + existing.string() + ": " +
+                     std::strerror(errno));
+}
+
 /// What an earlier run into the same directory left that this one may reuse.
 struct ResumeState {
   std::vector<uint64_t> trusted_step1;  ///< seeds whose ilpo_step1.pt the earlier run wrote
@@ -198,8 +217,9 @@ void remove_run_files(const std::string& out_dir) {
       fs::remove_all(entry.path(), ec);
 }
 
-ResumeState find_resumable(const std::string& out_dir, const std::string& resolved_yaml,
-                           const RunRecord& fresh, bool overwrite) {
+ResumeState find_resumable(const std::string& out_dir, const config::ExperimentConfig& config,
+                           const std::string& resolved_yaml, const RunRecord& fresh,
+                           bool overwrite) {
   ResumeState state;
   const std::string record_path = (fs::path(out_dir) / "run.json").string();
   const auto old = read_run_record(record_path);
@@ -246,6 +266,9 @@ ResumeState find_resumable(const std::string& out_dir, const std::string& resolv
       if (contains(state.finished, r.seed)) state.rows.push_back(r);
     for (const auto& s : summaries)
       if (contains(state.finished, s.seed)) state.summaries.push_back(s);
+    const std::string mismatch = results_mismatch(
+        state.rows, state.summaries, config.schedule.interactions, config.schedule.eval_every);
+    if (!mismatch.empty()) throw std::runtime_error("curves.csv and summary.csv: " + mismatch);
   } catch (const std::exception& e) {
     spdlog::warn("{}: cannot take over the finished seeds ({}); running them again", out_dir,
                  e.what());
@@ -285,6 +308,14 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
   record.threads = config.threads;
   describe_build_and_host(record);
 
+  // One run writes a results directory at a time: two would mix their files. Checked, with
+  // whether --out can be written at all, before demonstrations are generated.
+  const std::string lock_path = (fs::path(out_dir) / kRunLockFile).string();
+  const std::string busy = "--out '" + out_dir + "': another ilpo run is writing it now (" +
+                           lock_path + " is locked); wait for it or choose another --out";
+  if (data::FileLock::is_held_elsewhere(lock_path)) throw InputError(busy);
+  check_writable_directory(out_dir);
+
   // Load demonstrations before writing anything, so a bad dataset leaves no results behind.
   RunDemonstrations demos;
   // NaN until known: an env without an expert has no expert return to compare with.
@@ -299,6 +330,13 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
     record.dataset_id = demos.dataset_id;
     record.dataset_path = demos.dataset_dir;
     record.dataset_checksum = dataset_checksum(demos.dataset_dir);
+    const int64_t training = demos.split.train.size();
+    if (config.method == "ilpo" && !demos.streamed && training < config.ilpo.step1_batch_size)
+      throw InputError((context.source_config_path.empty() ? "the built-in config"
+                                                           : context.source_config_path) +
+                       ": ilpo.batch_size: " + std::to_string(config.ilpo.step1_batch_size) +
+                       " is more than the " + std::to_string(training) +
+                       " training transitions of " + demos.dataset_dir);
     if (demos.streamed)
       spdlog::info(
           "demonstrations {} ({}): training episodes streamed, {} validation transitions "
@@ -311,12 +349,7 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
   }
   throw_if_interrupted();  // nothing written yet: nothing to record
 
-  // One run writes a results directory at a time: two would mix their files.
-  const std::string lock_path = (fs::path(out_dir) / kRunLockFile).string();
-  const std::string busy = "--out '" + out_dir + "': another ilpo run is writing it now (" +
-                           lock_path + " is locked); wait for it or choose another --out";
-  if (data::FileLock::is_held_elsewhere(lock_path)) throw InputError(busy);
-  ResumeState resume = find_resumable(out_dir, resolved_yaml, record, context.overwrite);
+  ResumeState resume = find_resumable(out_dir, config, resolved_yaml, record, context.overwrite);
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) throw InputError("--out '" + out_dir + "': " + ec.message());

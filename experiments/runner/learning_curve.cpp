@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -19,6 +20,10 @@ std::string number(double v) {
 
 std::vector<std::vector<std::string>> csv_lines(const std::string& text, const std::string& header,
                                                 size_t fixed_columns, size_t* columns) {
+  // Every line is written whole with its newline: a missing last newline means a cut file,
+  // whose last field may still parse (a number cut to fewer digits).
+  if (!text.empty() && text.back() != '\n')
+    throw std::runtime_error("the last line is cut off (no newline at the end)");
   std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line) || line.rfind(header, 0) != 0)
@@ -197,6 +202,46 @@ std::string describe(const RunSummary& s) {
   else
     out << " never reached";
   return out.str();
+}
+
+std::string results_mismatch(const std::vector<CurveRow>& rows,
+                             const std::vector<RunSummary>& summaries, int64_t interactions,
+                             int64_t eval_every) {
+  // The two x-axes a run writes: with the final point at the budget, or without it.
+  std::vector<int64_t> offline_axis, online_axis;
+  for (int64_t t = 0; t <= interactions && eval_every > 0; t += eval_every)
+    offline_axis.push_back(t);
+  for (int64_t t = 0; t < interactions && eval_every > 0; t += eval_every) online_axis.push_back(t);
+  online_axis.push_back(interactions);
+  const auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+  std::map<uint64_t, std::vector<CurveRow>> by_seed;
+  for (const auto& row : rows) by_seed[row.seed].push_back(row);
+  std::map<uint64_t, const RunSummary*> summary_of;
+  for (const auto& s : summaries) {
+    if (!summary_of.emplace(s.seed, &s).second)
+      return "seed " + std::to_string(s.seed) + " has two summary rows";
+    if (!by_seed.count(s.seed))
+      return "seed " + std::to_string(s.seed) + " has a summary row but no curve rows";
+  }
+  for (const auto& [seed, seed_rows] : by_seed) {
+    const auto it = summary_of.find(seed);
+    if (it == summary_of.end())
+      return "seed " + std::to_string(seed) + " has curve rows but no summary row";
+    const RunSummary& s = *it->second;
+    const RunSummary expected = summarize(seed_rows, s.expert_return, s.random_return);
+    if (!same(expected.final_return, s.final_return) ||
+        !same(expected.best_return, s.best_return) ||
+        expected.interactions_to_expert != s.interactions_to_expert)
+      return "seed " + std::to_string(seed) + ": its summary row does not match its curve rows";
+    std::vector<int64_t> axis;
+    for (const auto& row : seed_rows) axis.push_back(row.interactions);
+    if (axis != online_axis && axis != offline_axis)
+      return "seed " + std::to_string(seed) + " has " + std::to_string(axis.size()) +
+             " curve rows ending at " + std::to_string(axis.back()) +
+             " interactions, not an evaluation every " + std::to_string(eval_every) + " up to " +
+             std::to_string(interactions);
+  }
+  return "";
 }
 
 }  // namespace ilpo::runner

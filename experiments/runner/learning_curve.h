@@ -55,4 +55,14 @@ std::string to_csv(const std::vector<RunSummary>& summaries);
 std::vector<RunSummary> parse_summary_csv(const std::string& text);
 std::string describe(const RunSummary& summary);
 
+/// "" when `rows` and `summaries` are whole results of a run with this schedule: every seed's
+/// curve evaluated at 0, eval_every, 2 eval_every, ... and ending at `interactions` (a method
+/// that learns online) or at the last multiple of eval_every up to it (one that does not); one
+/// summary per seed of the rows and no other, each as summarize() computes it from its rows.
+/// Otherwise one line saying what differs. Results cut at a row boundary parse cleanly; this is
+/// what finds them.
+std::string results_mismatch(const std::vector<CurveRow>& rows,
+                             const std::vector<RunSummary>& summaries, int64_t interactions,
+                             int64_t eval_every);
+
 }  // namespace ilpo::runner

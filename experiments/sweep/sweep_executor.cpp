@@ -97,14 +97,19 @@ class Executor {
 
   SweepOutcome run() {
     std::vector<const SweepRun*> pending;
+    std::vector<std::pair<const SweepRun*, std::string>> damaged;  // finished, results damaged
     for (const auto& run : sweep_.runs) {
       if (!in_shard(run.index, options_.shard_index, options_.shard_count)) continue;
       ++outcome_.selected;
       const auto record = read_record(run_dir(run).string());
-      if (record && record->ok())
+      std::string damage;
+      if (record && record->ok()) damage = damaged_results(run_dir(run).string());
+      if (record && record->ok() && damage.empty()) {
         ++outcome_.already_finished;
-      else
-        pending.push_back(&run);
+        continue;
+      }
+      if (!damage.empty()) damaged.emplace_back(&run, damage);
+      pending.push_back(&run);
     }
     // Shared steps, once per distinct need, before any run.
     std::vector<size_t> groups;  // those of the pending runs, in expansion order
@@ -118,6 +123,13 @@ class Executor {
     // sweep directory is touched.
     prepare_demonstrations(configs);
     claim_directory(sweep_, out_);
+    for (const auto& [run, damage] : damaged) {
+      // Unmarked, so that no merge takes its rows; its own resume then redoes what it cannot
+      // trust (experiments/runner/experiment_runner.h).
+      std::printf("sweep: %s finished, but its results are damaged (%s); running it again\n",
+                  run->id.c_str(), damage.c_str());
+      forget_previous_attempt(run_dir(*run));
+    }
     std::printf("sweep %s: %zu runs", sweep_.base.get_string("name").c_str(), sweep_.runs.size());
     if (options_.shard_count > 1)
       std::printf(", shard %zu/%zu has %zu", options_.shard_index, options_.shard_count,

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "envs/input_error.h"
+#include "experiments/config/config_tree.h"
 #include "experiments/runner/learning_curve.h"
 #include "experiments/sweep/run_record.h"
 #include "ilpo/data/atomic_file.h"
@@ -64,7 +65,43 @@ struct Table {
   }
 };
 
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("missing");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 }  // namespace
+
+std::string damaged_results(const std::string& run_dir) {
+  const fs::path curves_path = fs::path(run_dir) / "curves.csv";
+  const fs::path summary_path = fs::path(run_dir) / "summary.csv";
+  std::vector<runner::CurveRow> rows;
+  std::vector<runner::RunSummary> summaries;
+  try {
+    rows = runner::parse_curves_csv(read_text(curves_path));
+  } catch (const std::exception& e) {
+    return curves_path.string() + ": " + e.what();
+  }
+  try {
+    summaries = runner::parse_summary_csv(read_text(summary_path));
+  } catch (const std::exception& e) {
+    return summary_path.string() + ": " + e.what();
+  }
+  const fs::path config_path = fs::path(run_dir) / "config.yaml";
+  int64_t interactions = 0, eval_every = 0;
+  try {
+    const auto config = config::ConfigTree::load_file(config_path.string());
+    interactions = config.get_int("schedule.interactions");
+    eval_every = config.get_int("schedule.eval_every");
+  } catch (const std::exception& e) {
+    return config_path.string() + ": " + e.what();
+  }
+  const std::string mismatch = runner::results_mismatch(rows, summaries, interactions, eval_every);
+  return mismatch.empty() ? "" : summary_path.string() + ": " + mismatch;
+}
 
 std::string csv_field(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
@@ -81,6 +118,9 @@ MergeResult merge_results(const Sweep& sweep, const std::string& out_dir) {
     const fs::path run_dir = fs::path(out_dir) / "runs" / run.id;
     const auto record = read_record(run_dir.string());
     if (!record || !record->ok()) continue;
+    if (const std::string damage = damaged_results(run_dir.string()); !damage.empty())
+      throw InputError("run " + run.id + " finished, but its results are damaged: " + damage +
+                       "; `ilpo sweep` on this directory runs it again");
     curves.append_file(run, run_dir / "curves.csv");
     summaries.append_file(run, run_dir / "summary.csv");
     ++result.runs;

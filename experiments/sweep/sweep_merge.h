@@ -17,7 +17,14 @@ struct MergeResult {
   size_t curve_rows = 0;
 };
 
+/// Throws ilpo::InputError naming the run and the file when a finished run's results are
+/// damaged (see damaged_results); `ilpo sweep` itself redoes such runs before it merges.
 MergeResult merge_results(const Sweep& sweep, const std::string& out_dir);
+
+/// "" when the finished run in `run_dir` has whole results: curves.csv and summary.csv present,
+/// every row complete and numeric, and the summary what the curves give
+/// (runner::results_mismatch). Otherwise one line naming the file and what is wrong.
+std::string damaged_results(const std::string& run_dir);
 
 /// A CSV field, quoted when it holds a comma, quote or newline.
 std::string csv_field(const std::string& text);

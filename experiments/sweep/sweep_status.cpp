@@ -6,6 +6,7 @@
 
 #include "envs/input_error.h"
 #include "experiments/sweep/run_record.h"
+#include "experiments/sweep/sweep_merge.h"
 #include "ilpo/data/file_lock.h"
 
 namespace ilpo::sweep {
@@ -44,6 +45,14 @@ SweepStatus read_status(const std::string& out_dir) {
     } else if (record) {
       s.state = record->ok() ? RunState::Finished : RunState::Failed;
       s.error = record->error;
+      if (record->ok()) {
+        // Finished once, but what it left cannot be merged: the next sweep runs it again.
+        const std::string damage = damaged_results(dir.string());
+        if (!damage.empty()) {
+          s.state = RunState::Failed;
+          s.error = "results damaged: " + damage;
+        }
+      }
     } else {
       s.state = fs::exists(dir) ? RunState::Interrupted : RunState::NotStarted;
     }

@@ -12,7 +12,7 @@ namespace ilpo::sweep {
 enum class RunState {
   Finished,     ///< record says ok
   Running,      ///< some process holds its lock now
-  Failed,       ///< record says failed (a later sweep retries it)
+  Failed,       ///< record says failed, or its results are damaged (a later sweep retries it)
   Interrupted,  ///< started, but no record and no process: the sweep died; rerun to redo it
   NotStarted,
 };

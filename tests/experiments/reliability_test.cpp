@@ -500,6 +500,45 @@ TEST_CASE("a damaged step-1 checkpoint of an unfinished seed is trained again on
   CHECK(without_wall_seconds(read_all(out + "/curves.csv")) == curves);
 }
 
+TEST_CASE("refusals found before the demonstrations leave no results and no demonstrations",
+          "[run][cli][reliability]") {
+  TempDir tmp("upfront");
+  const std::string config = tmp.str() + "/short.yaml";
+  std::ofstream(config) << "demos:\n  generate:\n    steps: 2000\n";
+  const std::string parent_file = tmp.str() + "/file";
+  std::ofstream(parent_file) << "x";
+  struct Case {
+    std::string set, out, expect;
+  };
+  const std::string out = tmp.str() + "/out";
+  const std::vector<Case> cases = {
+      {"ilpo.batch_size=2001", out, config + ": ilpo.batch_size: 2001 is more than the 2000"},
+      {"device=cuda", out, config + ": device 'cuda'"},
+      {"ilpo.net=conv", out, config + ": ilpo.net: CartPole-v1 observes vectors"},
+      {"method=bco", parent_file + "/out", parent_file + " is not a directory"},
+  };
+  for (const Case& c : cases) {
+    const std::string args = "run " + config + " --set '" + c.set +
+                             "' --set demos.cache_dir=" + tmp.str() + "/demos --out " + c.out;
+    const auto r = run_ilpo(args);
+    INFO(args << "\n" << r.output);
+    CHECK(r.status == 2);
+    CHECK(lines_starting_with(r.output, "ilpo: error: ").size() == 1);
+    CHECK_THAT(r.output, Catch::Contains(c.expect));
+    CHECK_FALSE(fs::exists(tmp.str() + "/demos"));
+    CHECK_FALSE(fs::exists(out));
+  }
+  // Counted once the dataset exists: the demonstrations are a cache, the results are not written.
+  const auto r =
+      run_ilpo("run " + config + " --set ilpo.batch_size=1999 --set demos.cache_dir=" + tmp.str() +
+               "/demos --out " + out);
+  INFO(r.output);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Catch::Contains(config + ": ilpo.batch_size: 1999 is more than the"));
+  CHECK_THAT(r.output, Catch::Contains("training transitions of"));
+  CHECK_FALSE(fs::exists(out));
+}
+
 TEST_CASE("command-line numbers and link loops are refused with one line and exit 2",
           "[cli][reliability]") {
   TempDir tmp("cliargs");

@@ -224,6 +224,51 @@ TEST_CASE("a resumed sweep skips finished runs and redoes deleted or unfinished 
   CHECK_THAT(other.output, Catch::Contains("holds a different sweep"));
 }
 
+TEST_CASE("a finished run's damaged results are refused by merge and redone by the sweep",
+          "[sweep][cli][reliability]") {
+  TempDir dir("sweep-damaged");
+  write_text(dir.path / "s.yaml", tiny_sweep_yaml(2));
+  const std::string out = dir.str() + "/out";
+  const std::string command = "sweep " + dir.str() + "/s.yaml --out " + out;
+  const auto first = run_ilpo(command);
+  INFO(first.output);
+  REQUIRE(first.status == 0);
+  const auto reference = csv_without_wall_seconds(out + "/curves.csv");
+  const fs::path run = fs::path(out) / "runs" / "CartPole-v1__random__s0";
+  const std::string curves = read_text(run / "curves.csv");
+  const size_t last_line = curves.rfind('\n', curves.size() - 2) + 1;
+  struct Damage {
+    std::string name, curves, summary_file;
+    bool remove_summary;
+  };
+  const std::vector<Damage> damages = {
+      // Cut mid-row, inside the last number: every field still parses.
+      {"cut in a number", curves.substr(0, curves.size() - 3), "", false},
+      // Cut at a row boundary: the rows parse, the summary no longer matches them.
+      {"cut at a row", curves.substr(0, last_line), "", false},
+      {"summary missing", curves, "", true},
+  };
+  for (const Damage& d : damages) {
+    INFO(d.name);
+    write_text(run / "curves.csv", d.curves);
+    if (d.remove_summary) fs::rename(run / "summary.csv", run / "summary.kept");
+    const auto merge = run_ilpo("sweep merge " + out);
+    INFO(merge.output);
+    CHECK(merge.status == 2);
+    CHECK_THAT(merge.output, Catch::Contains("CartPole-v1__random__s0 finished, but its results "
+                                             "are damaged"));
+    const auto status = run_ilpo("sweep status " + out);
+    CHECK_THAT(status.output, Catch::Contains("failed: CartPole-v1__random__s0: results damaged"));
+    const auto again = run_ilpo(command);
+    INFO(again.output);
+    CHECK(again.status == 0);
+    CHECK_THAT(again.output, Catch::Contains("CartPole-v1__random__s0 finished, but its results "
+                                             "are damaged"));
+    CHECK(csv_without_wall_seconds(out + "/curves.csv") == reference);
+    if (d.remove_summary) fs::remove(run / "summary.kept");
+  }
+}
+
 TEST_CASE("two shards running at once into one directory equal the whole sweep", "[sweep][cli]") {
   TempDir dir("sweep-shard");
   write_text(dir.path / "s.yaml", tiny_sweep_yaml(1));

@@ -14,6 +14,7 @@
 #include "ilpo/common/observation_tensor.h"
 #include "ilpo/common/seeding.h"
 #include "ilpo/methods/bc/module_checkpoint.h"
+#include "ilpo/methods/observation_fit.h"
 #include "ilpo/seed_streams.h"
 
 namespace ilpo::methods {
@@ -34,11 +35,7 @@ BcMethod::BcMethod(BcOptions options, envs::EnvSpec spec, data::TransitionSplit 
       val_accuracy_(std::numeric_limits<double>::quiet_NaN()) {
   validate(options_);
   if (spec_.num_actions < 1) throw InputError("bc: " + spec_.name + " has no actions");
-  if (options_.net_kind == nets::NetKind::Mlp &&
-      spec_.observation_space.dtype != envs::ObsDtype::Float32)
-    throw InputError("bc: " + spec_.name + " observes images; the mlp networks read vectors");
-  if (spec_.observation_space.dtype == envs::ObsDtype::UInt8 && options_.normalise)
-    throw InputError("bc: normalize is for vector observations (images are scaled to [0, 1])");
+  check_observation_fit("bc", options_.net_kind, options_.normalise, spec_);
   if (!has_actions(demos_.train) || !has_actions(demos_.validation))
     throw InputError("bc: the demonstrations carry no actions, which behavioural cloning needs");
   common::set_torch_threads(options_.threads);

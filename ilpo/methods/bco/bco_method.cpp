@@ -11,6 +11,7 @@
 #include "ilpo/common/observation_tensor.h"
 #include "ilpo/common/seeding.h"
 #include "ilpo/methods/bc/module_checkpoint.h"
+#include "ilpo/methods/observation_fit.h"
 #include "ilpo/seed_streams.h"
 
 namespace ilpo::methods {
@@ -41,11 +42,7 @@ BcoMethod::BcoMethod(BcoOptions options, envs::EnvSpec spec, data::TransitionSpl
       val_label_agreement_(kNan) {
   validate(options_);
   if (spec_.num_actions < 1) throw InputError("bco: " + spec_.name + " has no actions");
-  if (options_.net_kind == nets::NetKind::Mlp &&
-      spec_.observation_space.dtype != envs::ObsDtype::Float32)
-    throw InputError("bco: " + spec_.name + " observes images; the mlp networks read vectors");
-  if (spec_.observation_space.dtype == envs::ObsDtype::UInt8 && options_.normalise)
-    throw InputError("bco: normalize is for vector observations (images are scaled to [0, 1])");
+  check_observation_fit("bco", options_.net_kind, options_.normalise, spec_);
   if (demonstrations.train.size() == 0) throw InputError("bco: no training demonstrations");
   common::set_torch_threads(options_.threads);
   common::seed_torch(options_.seed);

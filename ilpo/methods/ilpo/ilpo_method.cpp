@@ -15,6 +15,7 @@
 #include "ilpo/common/seeding.h"
 #include "ilpo/data/image_batch_stream.h"
 #include "ilpo/methods/ilpo/latent_labeling.h"
+#include "ilpo/methods/observation_fit.h"
 #include "ilpo/seed_streams.h"
 
 namespace ilpo::methods {
@@ -66,16 +67,9 @@ IlpoMethod::IlpoMethod(IlpoOptions options, envs::EnvSpec spec,
   validate(options_);
   if (spec_.num_actions < 1) throw InputError("ilpo: " + spec_.name + " has no actions");
   images_ = spec_.observation_space.dtype == envs::ObsDtype::UInt8;
-  if (options_.net_kind == nets::NetKind::Mlp && images_)
-    throw InputError("ilpo: " + spec_.name + " observes images; the mlp networks read vectors " +
-                     "(use ilpo.net: conv)");
+  check_observation_fit("ilpo", options_.net_kind, options_.normalise, spec_);
   if (options_.state_action_layer && options_.net_kind != nets::NetKind::Mlp)
     throw InputError("ilpo: state_action_layer is a layer of the mlp generator (ilpo.net: mlp)");
-  if (options_.net_kind == nets::NetKind::Conv && !images_)
-    throw InputError("ilpo: " + spec_.name + " observes vectors; the conv networks read images " +
-                     "(use ilpo.net: mlp)");
-  if (images_ && options_.normalise)
-    throw InputError("ilpo: normalise is for vector observations (images are scaled to [0, 1])");
   options_.label_distance = resolve_label_distance(options_.label_distance, images_);
   latents_ = options_.latent_actions > 0 ? options_.latent_actions : spec_.num_actions;
   obs_shape_ = common::network_observation_shape(spec_.observation_space);
