@@ -1,6 +1,7 @@
 #include "experiments/sweep/sweep_spec.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -186,8 +187,19 @@ Sweep load_sweep(const std::string& path, const std::vector<std::string>& overri
   // Groups: every case crossed with every grid point, first grid key slowest.
   const std::vector<std::vector<Assignment>> cases =
       block.cases.empty() ? std::vector<std::vector<Assignment>>{{}} : block.cases;
-  size_t points = 1;
-  for (const auto& g : block.grid) points *= g.second.size();
+  // Counted before anything is expanded (with the product saturating): each run is validated
+  // and listed below, so a grid of 10^9 points would otherwise spin for hours.
+  size_t points = 1, total = cases.size() * sweep.seeds.size();
+  for (const auto& g : block.grid) {
+    points *= g.second.size();
+    if (__builtin_mul_overflow(total, g.second.size(), &total)) total = SIZE_MAX;
+  }
+  if (total > kMaxSweepRuns)
+    throw InputError(
+        path + ": sweep: " + (total == SIZE_MAX ? "more than 2^64" : std::to_string(total)) +
+        " runs (" + std::to_string(cases.size()) + " cases x grid x " +
+        std::to_string(sweep.seeds.size()) + " seeds), more than the " +
+        std::to_string(kMaxSweepRuns) + " one sweep may hold; split it into smaller sweeps");
   std::vector<std::vector<std::string>> values;
   std::vector<std::pair<std::string, std::string>> env_method;
   for (const auto& one_case : cases) {

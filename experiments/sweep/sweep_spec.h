@@ -64,8 +64,13 @@ struct Sweep {
   std::string resolved_yaml;  ///< the base config with the block (seeds resolved): sweep.yaml
 };
 
+/// The most runs one sweep expands to. Each run is a process, a directory and a row group of the
+/// merged CSVs; far more than a cluster would run is a typo in a grid, refused before expanding.
+inline constexpr size_t kMaxSweepRuns = 100000;
+
 /// Reads `path`, applies `overrides` ("key=value") to the base and expands the block; throws
-/// ilpo::InputError (one line: file, line, key, what was expected) for anything invalid.
+/// ilpo::InputError (one line: file, line, key, what was expected) for anything invalid,
+/// including a sweep of more than kMaxSweepRuns runs.
 Sweep load_sweep(const std::string& path, const std::vector<std::string>& overrides);
 
 /// The config tree of one run: base + group assignments + seeds=[seed], named after the run.

@@ -83,6 +83,9 @@ TEST_CASE("bad sweep blocks fail before anything runs, with one line naming file
           "[sweep][cli]") {
   TempDir dir("sweep-bad");
   const std::string out = dir.str() + "/out";
+  std::string thousand = "[1";
+  for (int i = 2; i <= 1000; ++i) thousand += "," + std::to_string(i);
+  thousand += "]";
   struct Case {
     std::string block;
     std::string expected;
@@ -97,6 +100,10 @@ TEST_CASE("bad sweep blocks fail before anything runs, with one line naming file
       {"  grid: {method: random}\n", "expected a non-empty list"},
       {"  grid: {seeds: [1, 2]}\n", "set sweep.seeds instead"},
       {"  seeds: [1, 1]\n", "appears twice"},
+      // 10^9 runs: refused with the count, before any of them is expanded.
+      {"  grid: {ilpo.epochs: " + thousand + ", ilpo.lr: " + thousand +
+           ", ilpo.batch_size: " + thousand + "}\n",
+       "s.yaml: sweep: 1000000000 runs (1 cases x grid x 1 seeds), more than the 100000"},
   };
   for (const auto& c : cases) {
     write_text(dir.path / "s.yaml", "method: random\nsweep:\n" + c.block);
