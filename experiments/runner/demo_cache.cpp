@@ -1,7 +1,11 @@
 #include "experiments/runner/demo_cache.h"
 
+#include <cerrno>
 #include <filesystem>
 #include <sstream>
+
+#include <signal.h>
+#include <sys/types.h>
 
 #include <spdlog/spdlog.h>
 
@@ -17,6 +21,34 @@ std::string format_number(double v) {
   out << v;
   return out.str();
 }
+/// Removes what killed generations of `dir` left (DIR.partial-PID, tens of MB each). Called with
+/// DIR's lock held, which every generation into the cache holds while it writes; the PID must
+/// also be gone, since a process on another host of a shared cache may reuse none of ours.
+void remove_stale_partials(const std::string& dir) {
+  namespace fs = std::filesystem;
+  const fs::path target(dir);
+  const std::string prefix = target.filename().string() + ".partial-";
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(target.parent_path(), ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.empty() || digits.size() > 9 ||
+        digits.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    if (::kill(pid, 0) == 0 || errno != ESRCH) continue;  // alive (or not ours to judge)
+    std::error_code remove_ec;
+    const auto removed = fs::remove_all(entry.path(), remove_ec);
+    if (remove_ec)
+      spdlog::warn("{}: cannot remove what a killed generation left: {}", entry.path().string(),
+                   remove_ec.message());
+    else
+      spdlog::info("removed {} ({} files) that a killed generation (pid {}) left",
+                   entry.path().string(), removed, pid);
+  }
+}
+
 }  // namespace
 
 std::string demo_cache_name(const config::EnvConfig& env, const config::DemoConfig& demos) {
@@ -46,6 +78,7 @@ std::string resolve_demonstrations(const config::ExperimentConfig& config) {
   const std::string dir =
       (fs::path(config.demos.cache_dir) / demo_cache_name(config.env, config.demos)).string();
   const data::FileLock lock = data::FileLock::acquire(dir + ".lock");
+  remove_stale_partials(dir);
   // The writer renames a complete dataset into place, so a directory that exists is complete.
   if (fs::is_directory(dir)) return dir;
   spdlog::info("generating demonstrations: {} ({} steps, noise {})", dir, config.demos.steps,

@@ -2,7 +2,8 @@
 /// Finds the demonstrations a config asks for: an explicit dataset path, or a dataset generated
 /// once per (env, params, expert, steps, noise, seed) under the cache directory and reused by
 /// every later run with the same settings. Generation holds an exclusive lock file, so two
-/// processes that need the same dataset at once generate it once.
+/// processes that need the same dataset at once generate it once. A generation killed midway
+/// leaves DIR.partial-PID; the next use of DIR removes it (its PID gone, DIR's lock held).
 
 #include <string>
 

@@ -11,6 +11,9 @@
 #include <sstream>
 #include <thread>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "child_process.h"
@@ -537,6 +540,36 @@ TEST_CASE("refusals found before the demonstrations leave no results and no demo
   CHECK_THAT(r.output, Catch::Contains(config + ": ilpo.batch_size: 1999 is more than the"));
   CHECK_THAT(r.output, Catch::Contains("training transitions of"));
   CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("what a killed demonstration generation left is removed when the cache is next used",
+          "[run][reliability]") {
+  TempDir tmp("partials");
+  const pid_t gone = ::fork();  // a PID that has certainly exited
+  if (gone == 0) std::_Exit(0);
+  ::waitpid(gone, nullptr, 0);
+  const std::string name = "CartPole-v1-scripted-steps600-noise0.25-seed0";
+  const fs::path stale = tmp.path / "demos" / (name + ".partial-" + std::to_string(gone));
+  const fs::path live = tmp.path / "demos" / (name + ".partial-" + std::to_string(::getpid()));
+  const fs::path other = tmp.path / "demos" / ("Acrobot-v1.partial-" + std::to_string(gone));
+  for (const auto& dir : {stale, live, other}) {
+    fs::create_directories(dir);
+    std::ofstream(dir / "main_data.hdf5") << "partial";
+  }
+  const auto r = run_ilpo(
+      "run --set method=bc --set bc.epochs=1 --set demos.generate.steps=600 "
+      "--set demos.cache_dir=" +
+      tmp.str() +
+      "/demos --set schedule.interactions=0 "
+      "--out " +
+      tmp.str() + "/out");
+  INFO(r.output);
+  CHECK(r.status == 0);
+  CHECK_FALSE(fs::exists(stale));
+  CHECK_THAT(r.output, Catch::Contains("that a killed generation (pid " + std::to_string(gone)));
+  CHECK(fs::exists(live));   // its process (this test) is alive
+  CHECK(fs::exists(other));  // another dataset's, not this lock's to judge
+  CHECK(fs::is_directory(tmp.path / "demos" / name));
 }
 
 TEST_CASE("command-line numbers and link loops are refused with one line and exit 2",
