@@ -1,6 +1,6 @@
 // The `ilpo` command line: one subcommand per file under experiments/cli/. Exit status: 0 done,
 // 1 internal error or failed run, 2 bad input (ilpo::InputError, command-line errors), 3 a
-// diverged run; `ilpo run` adds 130 / 143 for SIGINT / SIGTERM.
+// diverged run; `ilpo run` and `ilpo sweep` add 130 / 143 for SIGINT / SIGTERM.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>

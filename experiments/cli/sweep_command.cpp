@@ -8,6 +8,7 @@
 #include "envs/input_error.h"
 #include "experiments/cli/cli_checks.h"
 #include "experiments/cli/commands.h"
+#include "experiments/runner/interrupt.h"
 #include "experiments/slurm/slurm_job.h"
 #include "experiments/sweep/run_record.h"
 #include "experiments/sweep/sweep_executor.h"
@@ -124,7 +125,18 @@ void run_sweep(const SweepArgs& args) {
     return;
   }
   options.prepare_only = args.prepare_only;
-  const sweep::SweepOutcome outcome = sweep::execute_sweep(sweep, options);
+  runner::install_interrupt_handlers();
+  sweep::SweepOutcome outcome;
+  try {
+    outcome = sweep::execute_sweep(sweep, options);
+  } catch (const runner::Interrupted& e) {
+    std::fprintf(stderr,
+                 "ilpo sweep: %s: finished runs kept and merged in %s; run the same command "
+                 "again to resume the rest\n",
+                 e.what(), options.out_dir.c_str());
+    set_exit_status(e.exit_status());
+    return;
+  }
   const size_t finished = outcome.already_finished + outcome.finished;
   std::printf("sweep: %zu of %zu runs finished (%zu now, %zu before)", finished, outcome.selected,
               outcome.finished, outcome.already_finished);

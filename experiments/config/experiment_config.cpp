@@ -1,5 +1,7 @@
 #include "experiments/config/experiment_config.h"
 
+#include <algorithm>
+
 #include "envs/experts/expert.h"
 #include "envs/input_error.h"
 #include "envs/registry.h"
@@ -115,12 +117,15 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
     if (c.method == "ilpo") {
       methods::validate(c.ilpo);
       methods::check_observation_fit("ilpo", c.ilpo.net_kind, c.ilpo.normalise, spec);
-      // Generated demonstrations hold at most `steps` transitions (the validation episodes are
-      // drawn from them); a dataset file is counted when the run loads it.
-      if (c.demos.path.empty() && c.ilpo.step1_batch_size > c.demos.steps)
+      // Generation collects whole episodes until it has at least `steps` transitions, so it
+      // holds fewer than steps + one episode (the validation episodes drawn from them); a
+      // dataset file is counted when the run loads it.
+      const int64_t most = c.demos.steps + std::max(spec.max_episode_steps - 1, 0);
+      if (c.demos.path.empty() && c.ilpo.step1_batch_size > most)
         throw InputError("ilpo.batch_size: " + std::to_string(c.ilpo.step1_batch_size) +
-                         " is more than the " + std::to_string(c.demos.steps) +
-                         " transitions that demos.generate.steps generates");
+                         " is more than the at most " + std::to_string(most) +
+                         " transitions that demos.generate.steps " + std::to_string(c.demos.steps) +
+                         " generates on " + spec.name);
     }
     if (c.method == "ilpo" && c.ilpo.outcome_memory && c.demos.validation_fraction <= 0.0)
       throw InputError(

@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include "envs/input_error.h"
+#include "experiments/runner/interrupt.h"
 #include "ilpo/data/collect.h"
 #include "ilpo/data/file_lock.h"
 
@@ -88,7 +89,9 @@ std::string resolve_demonstrations(const config::ExperimentConfig& config) {
   options.noise = config.demos.noise;
   options.seed = config.demos.seed;
   const auto summary = data::collect_demonstrations(
-      config.env.name, config.env.params, config.demos.expert, options, dir, /*overwrite=*/false);
+      config.env.name, config.env.params, config.demos.expert, options, dir, /*overwrite=*/false,
+      // Between episodes; an interrupted generation removes its partial directory.
+      [](int64_t, int64_t) { throw_if_interrupted(); });
   spdlog::info(
       "demonstrations: {} episodes, {} steps, mean return {:.1f}, clean expert return {:.1f}",
       summary.episodes, summary.steps, summary.mean_return, summary.clean_return);

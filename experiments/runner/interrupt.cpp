@@ -1,8 +1,10 @@
 #include "experiments/runner/interrupt.h"
 
 #include <signal.h>
+#include <unistd.h>
 
 #include <csignal>
+#include <cstdlib>
 
 namespace ilpo::runner {
 
@@ -10,13 +12,20 @@ namespace {
 
 // Written only by the handler (and by install, before any signal can arrive); read by polling.
 volatile std::sig_atomic_t g_pending_signal = 0;
+// Set once, before the handlers: whether the parent passes signals on (kParentForwardsSignals).
+volatile std::sig_atomic_t g_parent_forwards = 0;
 
-extern "C" void on_interrupt_signal(int signal_number) {
+extern "C" void on_interrupt_signal(int signal_number, siginfo_t* info, void*) {
   if (g_pending_signal != 0) {
-    // The run ignored the first request (a long phase with no poll point): give up politely.
-    std::signal(signal_number, SIG_DFL);
-    std::raise(signal_number);
-    return;
+    // The same request passed on by the parent (a sweep forwards what it receives, and Ctrl-C
+    // or a batch system's SIGTERM may already have reached this process directly): one request.
+    if (g_parent_forwards && info != nullptr && info->si_code == SI_USER &&
+        info->si_pid == ::getppid())
+      return;
+    // A second request: the run ignored the first (a long phase with no poll point). Leave at
+    // once with the status of the signal that asked; run.json still says running, which a
+    // re-run treats as an unfinished run to resume.
+    ::_exit(128 + signal_number);
   }
   g_pending_signal = signal_number;
 }
@@ -29,11 +38,12 @@ Interrupted::Interrupted(int signal_number)
 
 void install_interrupt_handlers() {
   g_pending_signal = 0;
+  g_parent_forwards = std::getenv(kParentForwardsSignals) != nullptr;
   struct sigaction action {};
-  action.sa_handler = on_interrupt_signal;
+  action.sa_sigaction = on_interrupt_signal;
   sigemptyset(&action.sa_mask);
   // SA_RESTART: a signal never makes a write or read of the run's files fail with EINTR.
-  action.sa_flags = SA_RESTART;
+  action.sa_flags = SA_RESTART | SA_SIGINFO;
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
 }

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "envs/input_error.h"
+#include "experiments/runner/interrupt.h"
 
 extern char** environ;
 
@@ -40,6 +41,8 @@ std::vector<std::string> child_environment() {
     if (!replaced) env.push_back(entry);
   }
   for (const char* name : kThreadVariables) env.push_back(std::string(name) + "=1");
+  // The sweep passes SIGINT / SIGTERM on to its runs (sweep_executor.cpp): one request each.
+  env.push_back(std::string(runner::kParentForwardsSignals) + "=1");
   return env;
 }
 

@@ -1,5 +1,6 @@
 #include "experiments/sweep/sweep_executor.h"
 
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -17,6 +18,7 @@
 
 #include "envs/input_error.h"
 #include "experiments/config/experiment_config.h"
+#include "experiments/runner/interrupt.h"
 #include "experiments/sweep/child_process.h"
 #include "experiments/sweep/shared_demonstrations.h"
 #include "experiments/sweep/sweep_merge.h"
@@ -122,6 +124,7 @@ class Executor {
     // Demonstrations first: a dataset that cannot be made is bad input, reported before the
     // sweep directory is touched.
     prepare_demonstrations(configs);
+    runner::throw_if_interrupted();  // nothing of the sweep written yet
     claim_directory(sweep_, out_);
     for (const auto& [run, damage] : damaged) {
       // Unmarked, so that no merge takes its rows; its own resume then redoes what it cannot
@@ -156,6 +159,7 @@ class Executor {
       fs::create_directories(out_ / "step1");
       execute(prep);
     }
+    stop_if_interrupted();
     if (options_.prepare_only) {
       for (const auto& [group, reason] : failed_prep_) {
         RunRecord failure;
@@ -186,11 +190,19 @@ class Executor {
     }
     remaining_ = jobs.size();
     execute(jobs);
+    stop_if_interrupted();
     return outcome_;
   }
 
  private:
   fs::path run_dir(const SweepRun& run) const { return out_ / "runs" / run.id; }
+
+  /// After SIGINT / SIGTERM: the merged CSVs hold every run finished so far, then Interrupted.
+  void stop_if_interrupted() {
+    if (!interrupting_) return;
+    merge_results(sweep_, out_.string());
+    throw runner::Interrupted(interrupting_);
+  }
 
   Job step1_job(size_t group, const fs::path& dir) {
     const SweepRun& first = *std::find_if(sweep_.runs.begin(), sweep_.runs.end(),
@@ -216,6 +228,16 @@ class Executor {
   void execute(std::deque<Job>& queue) {
     std::vector<Running> running;
     while (!queue.empty() || !running.empty()) {
+      if (const int signal_number = runner::pending_interrupt(); signal_number && !interrupting_) {
+        // Start nothing more, and ask each running run to stop at its next safe point (with
+        // complete files, like `ilpo run` on its own); they resume on the next sweep.
+        interrupting_ = signal_number;
+        queue.clear();
+        for (const Running& r : running) ::kill(r.pid, signal_number);
+        std::printf("sweep: %s: stopping %zu running run(s) at their next safe point\n",
+                    runner::signal_name(signal_number).c_str(), running.size());
+        std::fflush(stdout);
+      }
       bool progressed = false;
       const size_t queued = queue.size();
       for (size_t scanned = 0; scanned < queued && static_cast<int>(running.size()) < options_.jobs;
@@ -294,6 +316,17 @@ class Executor {
   }
 
   void finish(Running& r, const ChildExit& exit) {
+    if (interrupting_ && exit.exit_code != 0) {
+      // Stopped on request: no record, so that it counts as interrupted and the next sweep
+      // resumes it from what it left.
+      r.lock.release();
+      if (r.job.is_run) --remaining_;
+      std::printf("sweep: %s stopped (%s); the next sweep resumes it\n", r.job.id.c_str(),
+                  exit.signal ? ("killed by signal " + std::to_string(exit.signal)).c_str()
+                              : ("exit status " + std::to_string(exit.exit_code)).c_str());
+      std::fflush(stdout);
+      return;
+    }
     RunRecord record;
     record.id = r.job.id;
     record.index = r.job.index;
@@ -351,6 +384,7 @@ class Executor {
   SweepOutcome outcome_;
   std::map<size_t, std::string> failed_prep_;
   size_t remaining_ = 0;
+  int interrupting_ = 0;  ///< the signal that asked the sweep to stop, 0 while none has
   double session_seconds_ = 0.0;
   size_t session_runs_ = 0;
 };

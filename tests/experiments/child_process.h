@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -156,6 +157,17 @@ inline std::vector<ChildResult> run_ilpo_children(
     if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   return results;
+}
+
+/// Polls `condition` until it holds (true), `child` exits or `seconds` pass (false).
+inline bool wait_until(const std::function<bool()>& condition, IlpoChild& child, double seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (condition()) return true;
+    if (child.poll()) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
 }
 
 /// Lines of `text` that are not spdlog's informational lines.

@@ -66,16 +66,6 @@ bool csv_rows_complete(const std::string& csv) {
   return csv.empty() || csv.back() == '\n';
 }
 
-bool wait_until(const std::function<bool()>& condition, IlpoChild& child, double seconds) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (condition()) return true;
-    if (child.poll()) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return false;
-}
-
 /// A short two-seed ILPO run on generated CartPole demonstrations (cached under `tmp`).
 std::vector<std::string> ilpo_args(const TempDir& tmp, const std::string& out,
                                    const std::string& interactions = "400") {
@@ -177,6 +167,59 @@ TEST_CASE("SIGTERM during step 1 stops the run with status 143 and an interrupte
   CHECK_FALSE(fs::exists(out + "/seed_0/ilpo_step1.pt"));
   CHECK(std::regex_match(j["dataset"]["checksum"].get<std::string>(),
                          std::regex("fnv1a64w:[0-9a-f]{16}")));
+}
+
+TEST_CASE("a second signal while the first waits for a safe point exits 128 + its number",
+          "[run][cli][reliability]") {
+  TempDir tmp("second-signal");
+  struct Case {
+    int first, second, status;
+  };
+  for (const Case& c : {Case{SIGINT, SIGINT, 130}, Case{SIGINT, SIGTERM, 143}}) {
+    const std::string out = tmp.str() + "/out" + std::to_string(c.second);
+    // BC's offline training has no poll point: the first signal waits for it to end.
+    IlpoChild child({"run", "--set", "method=bc", "--set", "bc.epochs=100000", "--set",
+                     "demos.generate.steps=2000", "--set",
+                     "demos.cache_dir=" + tmp.str() + "/demos", "--out", out},
+                    tmp.path);
+    REQUIRE(wait_until([&] { return fs::exists(out + "/run.json"); }, child, 60));
+    // Past the reference returns (well under a second), which end at a poll point.
+    std::this_thread::sleep_for(std::chrono::seconds(2));
+    child.send(c.first);
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    child.send(c.second);
+    const auto r = child.wait();
+    INFO(r.describe() << "\n" << r.out << r.err);
+    CHECK(r.exited);  // an exit with the signal's status, not a death by it
+    CHECK(r.exit_status == c.status);
+    CHECK(read_json(out + "/run.json")["status"] == "running");  // a re-run resumes it
+  }
+}
+
+TEST_CASE("SIGINT during demonstration generation stops it at once and leaves no partial dataset",
+          "[run][cli][reliability]") {
+  TempDir tmp("sigint-generate");
+  const std::string out = tmp.str() + "/out";
+  // Some minutes of generation if nothing stopped it.
+  IlpoChild child({"run", "--set", "method=bc", "--set", "demos.generate.steps=200000000", "--set",
+                   "demos.cache_dir=" + tmp.str() + "/demos", "--out", out},
+                  tmp.path);
+  const auto partial_exists = [&] {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(tmp.path / "demos", ec))
+      if (e.path().string().find(".partial-") != std::string::npos) return true;
+    return false;
+  };
+  REQUIRE(wait_until(partial_exists, child, 60));
+  const auto sent = std::chrono::steady_clock::now();
+  child.send(SIGINT);
+  const auto r = child.wait();
+  INFO(r.describe() << "\n" << r.out << r.err);
+  CHECK(std::chrono::steady_clock::now() - sent < std::chrono::seconds(10));
+  CHECK(r.exited);
+  CHECK(r.exit_status == 130);
+  CHECK_FALSE(partial_exists());
+  CHECK_FALSE(fs::exists(out));
 }
 
 TEST_CASE("an ILPO run interrupted in step 2 resumes to the curves of an uninterrupted run",
@@ -515,7 +558,8 @@ TEST_CASE("refusals found before the demonstrations leave no results and no demo
   };
   const std::string out = tmp.str() + "/out";
   const std::vector<Case> cases = {
-      {"ilpo.batch_size=2001", out, config + ": ilpo.batch_size: 2001 is more than the 2000"},
+      {"ilpo.batch_size=2500", out,
+       config + ": ilpo.batch_size: 2500 is more than the at most 2499"},
       {"device=cuda", out, config + ": device 'cuda'"},
       {"ilpo.net=conv", out, config + ": ilpo.net: CartPole-v1 observes vectors"},
       {"method=bco", parent_file + "/out", parent_file + " is not a directory"},

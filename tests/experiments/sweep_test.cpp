@@ -6,6 +6,7 @@
 
 #include <thread>
 
+#include "child_process.h"
 #include "sweep_support.h"
 
 namespace fs = std::filesystem;
@@ -273,6 +274,68 @@ TEST_CASE("a finished run's damaged results are refused by merge and redone by t
                                              "are damaged"));
     CHECK(csv_without_wall_seconds(out + "/curves.csv") == reference);
     if (d.remove_summary) fs::remove(run / "summary.kept");
+  }
+}
+
+TEST_CASE("SIGTERM stops a sweep's runs at a safe point and the sweep exits 143; a second exits",
+          "[sweep][cli][reliability]") {
+  TempDir dir("sweep-signal");
+  const auto sweep_yaml = [&](const std::string& training) {
+    return training + "\ndemos: {generate: {steps: 2000}, cache_dir: " + dir.str() +
+           "/demos}\nschedule: {interactions: 100, eval_every: 50, eval_episodes: 2}\n"
+           "sweep:\n  seeds: 2\n";
+  };
+  const auto both_started = [](const fs::path& out) {
+    return fs::exists(out / "runs/CartPole-v1__ilpo__s0/run.json") &&
+           fs::exists(out / "runs/CartPole-v1__ilpo__s1/run.json");
+  };
+  {
+    // ILPO polls between step-1 epochs: each run stops there, recorded as interrupted.
+    write_text(dir.path / "ilpo.yaml", sweep_yaml("method: ilpo\nilpo: {epochs: 100000}"));
+    const fs::path out = dir.path / "ilpo";
+    IlpoChild sweep({"sweep", dir.str() + "/ilpo.yaml", "--jobs", "2", "--out", out.string()},
+                    dir.path);
+    REQUIRE(wait_until([&] { return both_started(out); }, sweep, 120));
+    sweep.send(SIGTERM);
+    const auto r = sweep.wait();
+    INFO(r.describe() << "\n" << r.out << r.err);
+    CHECK(r.exited);
+    CHECK(r.exit_status == 143);
+    CHECK_THAT(r.out, Catch::Contains("SIGTERM: stopping 2 running run(s)"));
+    CHECK_THAT(r.err, Catch::Contains("run the same command again to resume"));
+    const auto status = run_ilpo("sweep status " + out.string());
+    CHECK_THAT(status.output, Catch::Contains("2 runs: 0 finished, 0 running, 0 failed, "
+                                              "2 interrupted"));
+    for (const char* run : {"runs/CartPole-v1__ilpo__s0", "runs/CartPole-v1__ilpo__s1"})
+      CHECK_THAT(read_text(out / run / "run.json"), Catch::Contains("\"interrupted\""));
+  }
+  {
+    // BC's training has no poll point, so the runs outlive the first request: a second one
+    // ends the sweep at once (and its runs with it) with the second signal's status.
+    write_text(dir.path / "bc.yaml", sweep_yaml("method: bc\nbc: {epochs: 100000}"));
+    const fs::path out = dir.path / "bc";
+    IlpoChild sweep({"sweep", dir.str() + "/bc.yaml", "--jobs", "2", "--out", out.string()},
+                    dir.path);
+    const auto started = [&] {
+      return fs::exists(out / "runs/CartPole-v1__bc__s0/run.json") &&
+             fs::exists(out / "runs/CartPole-v1__bc__s1/run.json");
+    };
+    REQUIRE(wait_until(started, sweep, 120));
+    sweep.send(SIGTERM);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    sweep.send(SIGINT);
+    const auto r = sweep.wait();
+    INFO(r.describe() << "\n" << r.out << r.err);
+    CHECK(r.exited);
+    CHECK(r.exit_status == 130);
+    // Its runs die with it (PR_SET_PDEATHSIG): no process keeps their locks.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    std::string status;
+    do {
+      status = run_ilpo("sweep status " + out.string()).output;
+    } while (status.find("0 running") == std::string::npos &&
+             std::chrono::steady_clock::now() < deadline);
+    CHECK_THAT(status, Catch::Contains("0 running, 0 failed, 2 interrupted"));
   }
 }
 
