@@ -11,8 +11,6 @@
 #include <string>
 #include <vector>
 
-#include <dlfcn.h>
-
 #include <torch/torch.h>
 #include <nlohmann/json.hpp>
 
@@ -21,6 +19,7 @@
 #include "envs/registry.h"
 #include "envs/vector_env.h"
 #include "experiments/cli/bench_subcommands.h"
+#include "ilpo/common/build_info.h"
 #include "ilpo/common/seeding.h"
 #include "ilpo/data/atomic_file.h"
 #include "ilpo/ensemble/ensemble_benchmark.h"
@@ -59,14 +58,6 @@ double median_us_per_call(const std::function<void()>& f, int calls, int reps) {
       us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count() / calls);
   }
   return median(us);
-}
-
-/// The shared library that provides sgemm_ (libtorch calls the BLAS through it).
-std::string blas_library() {
-  void* symbol = dlsym(RTLD_DEFAULT, "sgemm_");
-  Dl_info info{};
-  if (symbol && dladdr(symbol, &info) && info.dli_fname) return info.dli_fname;
-  return "unknown";
 }
 
 std::string env_or(const char* name, const char* fallback) {
@@ -304,7 +295,7 @@ void bench_train(const TrainBenchOptions& o) {
   std::printf("threads: torch intra-op %d, OMP_NUM_THREADS=%s, OPENBLAS_NUM_THREADS=%s\n",
               torch::get_num_threads(), env_or("OMP_NUM_THREADS", "(unset)").c_str(),
               env_or("OPENBLAS_NUM_THREADS", "(unset)").c_str());
-  std::printf("blas: %s\n", blas_library().c_str());
+  std::printf("blas: %s\n", common::blas_description().c_str());
   std::printf("each figure: median of %d repetitions after one warm-up\n\n", o.reps);
   std::vector<Record> records;
   const auto add = [&](std::string name, std::string env, double value, std::string unit,

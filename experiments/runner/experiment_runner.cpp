@@ -306,7 +306,7 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
   record.overrides = context.overrides;
   record.seeds = config.seeds;
   record.threads = config.threads;
-  describe_build_and_host(record);
+  describe_build_and_host(record, config.device);
 
   // One run writes a results directory at a time: two would mix their files. Checked, with
   // whether --out can be written at all, before demonstrations are generated.

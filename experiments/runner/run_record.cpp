@@ -15,6 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "envs/input_error.h"
+#include "ilpo/common/build_info.h"
+#include "ilpo/common/device.h"
 #include "ilpo/version.h"
 
 namespace ilpo::runner {
@@ -144,9 +146,14 @@ std::string source_git_commit() {
   return looks_like_commit(commit) ? commit : "unknown";
 }
 
-void describe_build_and_host(RunRecord& record) {
+void describe_build_and_host(RunRecord& record, const std::string& device_name) {
   record.project_version = project_version();
   record.torch_version = torch_version();
+  record.blas = common::blas_description();
+  const c10::Device device = common::resolve_device(device_name);
+  record.device = device.str();
+  record.gpu = device.is_cuda() ? common::gpu_name(device.index()) : "";
+  record.cuda = common::cuda_description();
   record.git_commit = source_git_commit();
   record.hostname = hostname();
   record.cpu_model = cpu_model();
@@ -180,7 +187,8 @@ std::string to_json(const RunRecord& r) {
       {"resolved", r.config_path}, {"source", r.source_config_path}, {"overrides", r.overrides}};
   j["build"] = {{"project_version", r.project_version},
                 {"git_commit", r.git_commit},
-                {"torch_version", r.torch_version}};
+                {"torch_version", r.torch_version},
+                {"blas", r.blas}};
   if (!r.dataset_path.empty())
     j["dataset"] = {
         {"id", r.dataset_id}, {"path", r.dataset_path}, {"checksum", r.dataset_checksum}};
@@ -191,7 +199,10 @@ std::string to_json(const RunRecord& r) {
                {"cpu_model", r.cpu_model},
                {"threads", r.threads},
                {"OMP_NUM_THREADS", r.omp_threads},
-               {"OPENBLAS_NUM_THREADS", r.openblas_threads}};
+               {"OPENBLAS_NUM_THREADS", r.openblas_threads},
+               {"device", r.device},
+               {"gpu", r.gpu},
+               {"cuda", r.cuda}};
   j["started"] = r.started;
   if (!r.ended.empty()) j["ended"] = r.ended;
   // error_handler replace: a reason quoting a corrupt file's bytes must not make the dump throw.
@@ -230,6 +241,11 @@ std::optional<RunRecord> read_run_record(const std::string& path) {
     r.threads = host.at("threads").get<int>();
     r.omp_threads = host.at("OMP_NUM_THREADS").get<std::string>();
     r.openblas_threads = host.at("OPENBLAS_NUM_THREADS").get<std::string>();
+    // Absent from records written before they were recorded.
+    r.blas = build.value("blas", "");
+    r.device = host.value("device", "");
+    r.gpu = host.value("gpu", "");
+    r.cuda = host.value("cuda", "");
     r.started = j.at("started").get<std::string>();
     r.ended = j.value("ended", "");
     return r;

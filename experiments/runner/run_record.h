@@ -6,11 +6,12 @@
 ///   reason            one line, when the status is not running or finished
 ///   config            the resolved config (config.yaml in the same directory), the config file
 ///                     named on the command line and the --set overrides
-///   build             project version, git commit of the source tree, LibTorch version
+///   build             project version, git commit of the source tree, LibTorch version, BLAS
 ///   dataset           id, path and checksum of the demonstrations (methods that use them)
 ///   seeds             every seed of the config; finished_seeds those whose rows are final;
 ///                     step1_saved_seeds those whose seed_S/ilpo_step1.pt this run wrote
-///   host              hostname, CPU model, thread settings
+///   host              hostname, CPU model, thread settings, the device the networks ran on
+///                     (cpu, cuda:N) and for CUDA the GPU's model and what this LibTorch sees
 ///   started / ended   ISO 8601 UTC
 ///
 /// The dataset checksum is "fnv1a64w:" and 16 hex digits: 64-bit FNV-1a over the dataset's
@@ -35,6 +36,7 @@ struct RunRecord {
   std::string project_version;
   std::string git_commit;  ///< "unknown" when the source tree is not found
   std::string torch_version;
+  std::string blas;  ///< common::blas_description()
   std::string dataset_id;
   std::string dataset_path;
   std::string dataset_checksum;
@@ -46,12 +48,16 @@ struct RunRecord {
   int threads = 1;               ///< the config's thread count (LibTorch intra-op threads)
   std::string omp_threads;       ///< OMP_NUM_THREADS as set in the environment ("" if unset)
   std::string openblas_threads;  ///< OPENBLAS_NUM_THREADS
+  std::string device;            ///< the config's device resolved: "cpu", "cuda:0", ...
+  std::string gpu;               ///< the CUDA device's model ("" on the CPU or when unknown)
+  std::string cuda;              ///< common::cuda_description(): "none" without CUDA
   std::string started;
   std::string ended;
 };
 
-/// Fills the build and host fields (version, commit, LibTorch, hostname, CPU, thread variables).
-void describe_build_and_host(RunRecord& record);
+/// Fills the build and host fields (version, commit, LibTorch, BLAS, hostname, CPU, thread
+/// variables, and the device that `device_name` ("cpu", "cuda", "auto", ...) resolves to).
+void describe_build_and_host(RunRecord& record, const std::string& device_name);
 
 std::string to_json(const RunRecord& record);
 /// Reads a run.json written by to_json; nullopt when it is missing or unreadable (a damaged

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <regex>
 
 #include "cli_support.h"
 
@@ -43,4 +44,14 @@ TEST_CASE("ilpo envs list shows every environment with its spec and parameters",
   CHECK_THAT(r.output, Catch::Contains("Acrobot-v1 obs float32[6] actions 3 max_steps 500"));
   CHECK_THAT(r.output, Catch::Contains("MountainCar-v0 obs float32[2] actions 3 max_steps 200"));
   CHECK_THAT(r.output, Catch::Contains("torque_noise_max"));
+}
+
+TEST_CASE("ilpo --version names the version, commit, LibTorch, BLAS and CUDA", "[cli]") {
+  const auto r = run_ilpo("--version");
+  INFO(r.output);
+  CHECK(r.status == 0);
+  CHECK(std::regex_search(r.output, std::regex(R"(^ilpo \d+\.\d+\.\d+\n)")));
+  CHECK(std::regex_search(r.output, std::regex(R"(\ngit commit: ([0-9a-f]{40}|unknown)\n)")));
+  CHECK(std::regex_search(r.output, std::regex(R"(\nLibTorch: \d+\.\d+)")));
+  CHECK_THAT(r.output, Catch::Contains("\nBLAS: ") && Catch::Contains("\nCUDA: "));
 }

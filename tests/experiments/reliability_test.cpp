@@ -142,6 +142,9 @@ TEST_CASE("run.json records a finished run: config, build, host, seeds and times
   CHECK_FALSE(j["host"]["cpu_model"].get<std::string>().empty());
   CHECK(j["host"]["OMP_NUM_THREADS"] == "1");  // set by child_process.h
   CHECK_FALSE(j.contains("dataset"));          // random uses no demonstrations
+  // The config's device (the default, cpu) as it resolved, and the BLAS behind it.
+  CHECK(j["host"]["device"] == "cpu");
+  CHECK_THAT(j["build"]["blas"].get<std::string>(), Catch::Contains("blas"));
 }
 
 TEST_CASE("SIGTERM during step 1 stops the run with status 143 and an interrupted record",
@@ -406,7 +409,7 @@ TEST_CASE("run records read back, and the dataset checksum follows every byte",
   using namespace ilpo::runner;
   using ilpo::data::write_file_atomically;
   RunRecord r;
-  describe_build_and_host(r);
+  describe_build_and_host(r, "cpu");
   r.status = "interrupted";
   r.reason = "interrupted by SIGINT during seed 2";
   r.config_path = "/x/config.yaml";
