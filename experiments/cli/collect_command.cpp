@@ -14,7 +14,9 @@
 #include "envs/env_params.h"
 #include "envs/input_error.h"
 #include "experiments/cli/cli_checks.h"
+#include "experiments/runner/run_record.h"
 #include "ilpo/data/collect.h"
+#include "ilpo/data/metadata_json.h"
 
 namespace ilpo::cli {
 
@@ -28,6 +30,10 @@ struct CollectArgs {
   double noise = 0.25;
   uint64_t seed = 0;
   int clean_episodes = 20;
+  int random_episodes = 20;
+  std::string dataset_id;
+  std::vector<std::string> authors;
+  std::string code_permalink;
   std::string out;
   bool overwrite = false;
 };
@@ -43,6 +49,11 @@ void run_collect(const CollectArgs& args) {
   options.noise = args.noise;
   options.seed = args.seed;
   options.clean_eval_episodes = args.clean_episodes;
+  options.random_eval_episodes = args.random_episodes;
+  options.dataset_id = args.dataset_id;
+  if (!args.authors.empty()) options.authors = args.authors;
+  options.code_permalink =
+      args.code_permalink.empty() ? runner::default_code_permalink() : args.code_permalink;
 
   runner::ProgressLine progress("collect " + args.env, args.steps, "steps");
   const data::CollectSummary s =
@@ -59,9 +70,14 @@ void run_collect(const CollectArgs& args) {
               s.mean_return, s.std_return, args.noise,
               100.0 * static_cast<double>(s.random_actions) / static_cast<double>(s.steps));
   if (s.clean_episodes > 0)
-    std::printf("; expert's clean return %.2f (%d episodes)\n", s.clean_return, s.clean_episodes);
+    std::printf("; expert's clean return %.2f (%d episodes)", s.clean_return, s.clean_episodes);
   else
-    std::printf("; expert's clean return not measured\n");
+    std::printf("; expert's clean return not measured");
+  if (s.random_episodes > 0)
+    std::printf("; random actions' return %.2f (%d episodes)\n", s.random_return,
+                s.random_episodes);
+  else
+    std::printf("; random actions' return not measured\n");
 }
 
 }  // namespace
@@ -84,8 +100,20 @@ void add_collect_command(CLI::App& app) {
       ->check(kSeed)
       ->capture_default_str();
   cmd->add_option("--clean-episodes", args->clean_episodes,
-                  "Noise-free episodes measuring the expert's return (0: skip)")
+                  "Noise-free episodes measuring the expert's return, Minari's ref_max_score "
+                  "(0: skip)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_option("--random-episodes", args->random_episodes,
+                  "Episodes of uniformly random actions measuring Minari's ref_min_score (0: skip)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--dataset-id", args->dataset_id,
+                  "Minari dataset id NAMESPACE/NAME-vN (default: "
+                  "ilpo/ENV-EXPERT-noisePERCENT-seedS-v0)");
+  cmd->add_option("--author", args->authors, "Minari's author field (repeatable; default: ilpo)");
+  cmd->add_option("--code-permalink", args->code_permalink,
+                  "Minari's code_permalink (default: ilpo's version and git commit)");
   cmd->add_option("--out", args->out, "Dataset directory to create")->required();
   cmd->add_flag("--overwrite", args->overwrite, "Replace an existing dataset directory");
   cmd->callback([args] { run_collect(*args); });

@@ -6,6 +6,7 @@
 #include <spdlog/spdlog.h>
 
 #include "envs/input_error.h"
+#include "experiments/runner/run_record.h"
 #include "ilpo/data/collect.h"
 #include "ilpo/data/file_lock.h"
 
@@ -54,6 +55,7 @@ std::string resolve_demonstrations(const config::ExperimentConfig& config) {
   options.steps = config.demos.steps;
   options.noise = config.demos.noise;
   options.seed = config.demos.seed;
+  options.code_permalink = default_code_permalink();
   const auto summary = data::collect_demonstrations(
       config.env.name, config.env.params, config.demos.expert, options, dir, /*overwrite=*/false);
   spdlog::info(

@@ -1,8 +1,13 @@
 #include "experiments/runner/run_demonstrations.h"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
+#include <string>
+#include <vector>
 
 #include "envs/input_error.h"
+#include "envs/registry.h"
 #include "experiments/runner/demo_cache.h"
 #include "ilpo/data/demo_dataset.h"
 #include "ilpo/data/episode_split.h"
@@ -15,8 +20,44 @@ namespace {
 
 /// A dataset recorded on the config's env by name but with other spaces (edited metadata, another
 /// version of the env) would reach the networks with rows of the wrong size.
+bool same_spaces(const envs::EnvSpec& a, const envs::EnvSpec& b) {
+  return a.observation_space.shape == b.observation_space.shape &&
+         a.observation_space.dtype == b.observation_space.dtype && a.num_actions == b.num_actions;
+}
+
+std::string spaces_text(const envs::EnvSpec& spec) {
+  return std::string(envs::to_string(spec.observation_space.dtype)) + " " +
+         envs::shape_text(spec.observation_space.shape) + ", " + std::to_string(spec.num_actions) +
+         " actions";
+}
+
+/// A dataset without env_spec (Minari writes none for one made from buffers alone) cannot say
+/// which environment recorded it: the config's env is trusted when its spaces match, else the
+/// error names the registered environments (with their default parameters) that would.
+void require_env_for_unnamed(const std::string& dataset_dir, const envs::EnvSpec& recorded,
+                             const envs::EnvSpec& env) {
+  if (same_spaces(recorded, env)) {
+    spdlog::warn("{}: metadata.json has no env_spec; the config's env {} has its spaces ({})",
+                 dataset_dir, env.name, spaces_text(env));
+    return;
+  }
+  std::vector<std::string> matches;
+  for (const std::string& name : envs::env_registry().names())
+    if (same_spaces(recorded, envs::make_env(name)->spec()))
+      matches.push_back("--set env.name=" + name);
+  std::string advice = "no registered environment has these spaces (ilpo envs list)";
+  if (!matches.empty()) {
+    advice = "give " + matches[0];
+    for (size_t i = 1; i < matches.size(); ++i) advice += " or " + matches[i];
+  }
+  throw InputError(dataset_dir + "/data/metadata.json: no env_spec says which environment " +
+                   "recorded it, and its spaces (" + spaces_text(recorded) + ") are not " +
+                   env.name + "'s (" + spaces_text(env) + "): " + advice);
+}
+
 void require_same_env(const std::string& dataset_dir, const envs::EnvSpec& recorded,
                       const envs::EnvSpec& env) {
+  if (recorded.name.empty()) return require_env_for_unnamed(dataset_dir, recorded, env);
   if (recorded.name != env.name)
     throw InputError(dataset_dir + ": dataset was recorded on " + recorded.name +
                      ", the config's env is " + env.name);

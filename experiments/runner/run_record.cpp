@@ -144,6 +144,10 @@ std::string source_git_commit() {
   return looks_like_commit(commit) ? commit : "unknown";
 }
 
+std::string default_code_permalink() {
+  return "ilpo " + project_version() + ", git commit " + source_git_commit();
+}
+
 void describe_build_and_host(RunRecord& record) {
   record.project_version = project_version();
   record.torch_version = torch_version();

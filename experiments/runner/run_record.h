@@ -69,4 +69,8 @@ std::string dataset_checksum(const std::string& dataset_dir);
 /// path of this source file), read from .git without running git; "unknown" when not found.
 std::string source_git_commit();
 
+/// What a dataset's Minari code_permalink says by default: "ilpo VERSION, git commit SHA" (the
+/// project has no public URL to link to; `ilpo collect --code-permalink URL` sets one).
+std::string default_code_permalink();
+
 }  // namespace ilpo::runner

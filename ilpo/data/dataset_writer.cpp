@@ -191,6 +191,11 @@ void DatasetWriter::finish(const DatasetProvenance& provenance) {
   DatasetMetadata meta;
   meta.provenance = provenance;
   if (meta.provenance.env_name.empty()) meta.provenance.env_name = spec_.name;
+  std::string& id = meta.provenance.dataset_id;
+  if (id.empty()) id = "ilpo/" + minari_id_part(spec_.name, /*drop_version=*/true) + "-v0";
+  if (!is_minari_dataset_id(id))
+    throw std::invalid_argument("DatasetWriter::finish: dataset_id '" + id +
+                                "' is not of Minari's form NAMESPACE/NAME-vN");
   meta.provenance.ilpo_version = ilpo_version();
   meta.provenance.created = utc_now();
   meta.env_spec = spec_;

@@ -43,10 +43,11 @@ class DatasetWriter {
   /// observations) or T+1 frames (images). Throws ilpo::InputError when the disk write fails.
   void add_episode(const Episode& episode);
 
-  /// Writes metadata.json (provenance as given, with ilpo_version and created filled in and
-  /// env_name defaulting to the spec's name), closes the file and moves the dataset into place.
-  /// Requires at least one episode (std::logic_error otherwise). Throws ilpo::InputError on I/O
-  /// failure; the writer is finished (and cleans up) either way.
+  /// Writes metadata.json (provenance as given, with ilpo_version and created filled in,
+  /// env_name defaulting to the spec's name and dataset_id to "ilpo/NAME-v0"), closes the file
+  /// and moves the dataset into place. Requires at least one episode (std::logic_error
+  /// otherwise) and a dataset_id that is empty or of Minari's form (std::invalid_argument). Throws
+  /// ilpo::InputError on I/O failure; the writer is finished (and cleans up) either way.
   void finish(const DatasetProvenance& provenance);
 
   int64_t episodes() const { return episodes_; }

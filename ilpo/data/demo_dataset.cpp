@@ -1,5 +1,6 @@
 #include "ilpo/data/demo_dataset.h"
 
+#include <spdlog/spdlog.h>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -34,7 +35,9 @@ class EpisodeReader {
 
   [[noreturn]] void fail(const std::string& what) const { throw InputError(file_ + ": " + what); }
 
-  Episode read(hid_t root, int64_t index) const {
+  bool wide_floats = false;  ///< some observations were stored as float64 (converted)
+
+  Episode read(hid_t root, int64_t index) {
     const std::string name = "episode_" + std::to_string(index);
     if (!h5::link_exists(root, name)) fail("missing group " + name);
     if (h5::object_kind(root, name) != H5I_GROUP) fail(name + " is not a group");
@@ -91,12 +94,18 @@ class EpisodeReader {
     return steps;
   }
 
-  void read_observations(hid_t group, const std::string& name, int64_t steps, Episode& ep) const {
+  void read_observations(hid_t group, const std::string& name, int64_t steps, Episode& ep) {
     const std::string what = name + "/observations";
     h5::Handle ds = h5::open_dataset(group, "observations");
     const auto dims = h5::dims(ds.get());
+    const h5::TypeInfo type = h5::type_info(ds.get());
+    const bool images = space_.dtype == envs::ObsDtype::UInt8;
     std::vector<hsize_t> expected{static_cast<hsize_t>(steps + 1)};
     for (int64_t d : space_.shape) expected.push_back(static_cast<hsize_t>(d));
+    if (images && (type.type_class == H5T_VLEN || dims.size() == 2))
+      fail(what + " has shape " + shape_text(dims) + " of " + type.describe() +
+           ", not raw frames of shape " + shape_text({expected.begin() + 1, expected.end()}) +
+           kJpegFramesHint);
     if (dims.size() != expected.size() ||
         !std::equal(dims.begin() + 1, dims.end(), expected.begin() + 1))
       fail(what + " has shape " + shape_text(dims) + ", but metadata.json's observation_space " +
@@ -104,8 +113,7 @@ class EpisodeReader {
     if (dims[0] != expected[0])
       fail(what + " has " + std::to_string(dims[0]) + " rows, expected " +
            std::to_string(expected[0]) + " (T+1 for T = " + std::to_string(steps) + " actions)");
-    const h5::TypeInfo type = h5::type_info(ds.get());
-    if (space_.dtype == envs::ObsDtype::UInt8) {
+    if (images) {
       if (type.type_class != H5T_INTEGER || type.size != 1 || type.is_signed)
         fail(what + " has type " + type.describe() + ", but metadata.json says uint8");
       ep.pixels = h5::read_uint8(ds.get());
@@ -113,6 +121,7 @@ class EpisodeReader {
     }
     if (type.type_class != H5T_FLOAT)
       fail(what + " has type " + type.describe() + ", but metadata.json says float32");
+    if (type.size > 4) wide_floats = true;
     ep.observations = h5::read_floats(ds.get());
     const size_t width = static_cast<size_t>(space_.size());
     for (size_t i = 0; i < ep.observations.size(); ++i)
@@ -185,7 +194,7 @@ DemoDataset DemoDataset::load(const std::string& dataset_dir) {
     if (groups != meta.total_episodes)
       throw InputError(meta_path + ": total_episodes is " + std::to_string(meta.total_episodes) +
                        " but main_data.hdf5 holds " + std::to_string(groups) + " episode groups");
-    const EpisodeReader reader(h5_path, meta);
+    EpisodeReader reader(h5_path, meta);
     int64_t steps = 0;
     for (int64_t i = 0; i < meta.total_episodes; ++i) {
       dataset.episodes_.push_back(reader.read(root.get(), i));
@@ -194,6 +203,11 @@ DemoDataset DemoDataset::load(const std::string& dataset_dir) {
     if (steps != meta.total_steps)
       throw InputError(meta_path + ": total_steps is " + std::to_string(meta.total_steps) +
                        " but the episodes in main_data.hdf5 hold " + std::to_string(steps));
+    if (reader.wide_floats ||
+        meta.stored_observation_dtype != envs::to_string(meta.env_spec.observation_space.dtype))
+      spdlog::warn(
+          "{}: observations are stored as {}; converted to float32 (ilpo trains in float32)",
+          dataset_dir, reader.wide_floats ? std::string("float64") : meta.stored_observation_dtype);
   } catch (const h5::Error& e) {
     throw InputError(h5_path + ": " + e.what());
   }

@@ -17,13 +17,25 @@ namespace ilpo::data {
 
 /// Where a dataset came from; written to metadata.json and read back.
 struct DatasetProvenance {
-  std::string dataset_id;  ///< e.g. "ilpo/CartPole-v1/scripted-noise0.25-seed0"
+  /// Minari's form "namespace/name-vN", e.g. "ilpo/cartpole-scripted-noise25-seed0-v0" (see
+  /// collect.h); datasets written before 2026-12 have "ilpo/CartPole-v1/scripted-noise0.25-seed0".
+  std::string dataset_id;
   std::string env_name;
-  envs::EnvParams env_params;
-  std::string expert;  ///< e.g. "scripted"
-  double noise = 0.0;  ///< probability that a uniformly random action replaced the expert's
+  envs::EnvParams env_params;  ///< as given to `ilpo collect` (max_episode_steps included)
+  std::string expert;          ///< e.g. "scripted"
+  double noise = 0.0;          ///< probability that a uniformly random action replaced the expert's
   uint64_t seed = 0;
   std::optional<double> expert_clean_return;  ///< mean return of the noise-free expert, if measured
+  int clean_episodes = 0;                     ///< how many episodes expert_clean_return averages
+  /// Mean return of uniformly random actions, if measured; with expert_clean_return it gives
+  /// Minari's ref_min_score / ref_max_score.
+  std::optional<double> random_return;
+  int random_episodes = 0;
+  /// Minari's descriptive fields (written at the top level of metadata.json).
+  std::vector<std::string> authors;
+  std::string algorithm_name;
+  std::string code_permalink;
+  std::string description;
   /// Set by DatasetWriter::finish (whatever the caller put there) and read back by load.
   std::string ilpo_version;
   std::string created;  ///< UTC, ISO 8601, e.g. "2024-05-01T12:00:00Z"
@@ -31,7 +43,12 @@ struct DatasetProvenance {
 
 struct DatasetMetadata {
   DatasetProvenance provenance;
-  envs::EnvSpec env_spec;  ///< observation space, action count, limits
+  /// Observation space, action count, limits. `name` is empty when metadata.json has no env_spec
+  /// (Minari writes none for a dataset made from buffers without an environment).
+  envs::EnvSpec env_spec;
+  /// The observation dtype metadata.json declares: "float32", "uint8", or a float type that is
+  /// converted to float32 on reading ("float64", "float16").
+  std::string stored_observation_dtype = "float32";
   int64_t total_episodes = 0;
   int64_t total_steps = 0;
 };

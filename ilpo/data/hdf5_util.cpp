@@ -126,6 +126,8 @@ std::string TypeInfo::describe() const {
       return "compound";
     case H5T_BITFIELD:
       return "bitfield" + bits;
+    case H5T_VLEN:
+      return "variable-length sequences";
     default:
       return "HDF5 type class " + std::to_string(static_cast<int>(type_class));
   }

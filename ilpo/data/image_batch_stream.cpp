@@ -94,9 +94,11 @@ ImageBatchStream::ImageBatchStream(ImageBatchStreamOptions options) : options_(s
           static_cast<int64_t>(dims[1]) != frame_.height ||
           static_cast<int64_t>(dims[2]) != frame_.width ||
           static_cast<int64_t>(dims[3]) != frame_.channels)
-        throw InputError(h5_path_ + ": " + episode_name(e) +
-                         "/observations is not (T+1) x H x W x C for its " + std::to_string(steps) +
-                         " actions and metadata.json's shape");
+        throw InputError(
+            h5_path_ + ": " + episode_name(e) + "/observations is not (T+1) x H x W x C for its " +
+            std::to_string(steps) + " actions and metadata.json's shape" +
+            (dims.size() == 2 || h5::type_info(obs.get()).type_class == H5T_VLEN ? kJpegFramesHint
+                                                                                 : ""));
       for (int64_t first = 0; first < steps; first += o.chunk_transitions)
         chunks_.push_back({e, first, std::min(o.chunk_transitions, steps - first)});
       transitions_ += steps;

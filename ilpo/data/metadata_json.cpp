@@ -1,12 +1,19 @@
 #include "ilpo/data/metadata_json.h"
 
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 
 #include "envs/input_error.h"
+#include "envs/registry.h"
 
 namespace ilpo::data {
 
@@ -26,49 +33,176 @@ namespace {
 
 // ---- writing -------------------------------------------------------------------------------
 
-json bound_value(float v) {
-  if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
-  return static_cast<double>(v);
+using ordered = nlohmann::ordered_json;
+
+/// The text Python's json.dumps gives (separators ", " and ": ", keys in the given order, bare
+/// Infinity / -Infinity): what Gymnasium's EnvSpec.to_json and Minari's serialize_space write.
+void dump_python(const ordered& j, std::string& out) {
+  if (j.is_object()) {
+    out += '{';
+    bool first = true;
+    for (const auto& [key, value] : j.items()) {
+      if (!first) out += ", ";
+      first = false;
+      out += ordered(key).dump();
+      out += ": ";
+      dump_python(value, out);
+    }
+    out += '}';
+  } else if (j.is_array()) {
+    out += '[';
+    for (size_t i = 0; i < j.size(); ++i) {
+      if (i) out += ", ";
+      dump_python(j[i], out);
+    }
+    out += ']';
+  } else if (j.is_number_float() && std::isinf(j.get<double>())) {
+    out += j.get<double>() > 0 ? "Infinity" : "-Infinity";
+  } else {
+    out += j.dump();  // numbers as the shortest round-trip text (475.0), strings escaped
+  }
 }
 
-/// Dumps `j` and turns the string values "Infinity"/"-Infinity" into Python's bare tokens.
-std::string dump_python_style(const json& j) {
-  std::string text = j.dump();
-  for (const std::string token : {"-Infinity", "Infinity"}) {
-    const std::string quoted = "\"" + token + "\"";
-    for (size_t at = text.find(quoted); at != std::string::npos; at = text.find(quoted, at))
-      text.replace(at, quoted.size(), token);
+std::string python_dumps(const ordered& j) {
+  std::string out;
+  dump_python(j, out);
+  return out;
+}
+
+/// `values` (row-major, the space's size) as nested lists of the space's shape, as numpy's
+/// tolist() gives them: Minari builds the bounds with np.array(list, dtype), and Gymnasium's Box
+/// wants arrays of the space's shape.
+ordered nested(const std::vector<int64_t>& shape, size_t dim,
+               const std::function<ordered()>& next) {
+  ordered list = ordered::array();
+  for (int64_t i = 0; i < shape[dim]; ++i)
+    list.push_back(dim + 1 == shape.size() ? next() : nested(shape, dim + 1, next));
+  return list;
+}
+
+std::string serialize_observation_space(const envs::ObservationSpace& space) {
+  ordered j = {{"type", "Box"}, {"dtype", envs::to_string(space.dtype)}, {"shape", space.shape}};
+  if (space.dtype == envs::ObsDtype::UInt8) {
+    j["low"] = nested(space.shape, 0, [] { return ordered(0); });
+    j["high"] = nested(space.shape, 0, [] { return ordered(255); });
+  } else {
+    for (const auto& [key, values] : {std::pair{"low", &space.low}, {"high", &space.high}}) {
+      size_t at = 0;
+      j[key] = nested(space.shape, 0,
+                      [&, v = values] { return ordered(static_cast<double>((*v).at(at++))); });
+    }
+  }
+  return python_dumps(j);
+}
+
+/// A parameter's text as a typed JSON value: true/false (and on/off, yes/no), integers, numbers,
+/// else the string itself.
+ordered typed_value(const std::string& text) {
+  if (text == "true" || text == "on" || text == "yes") return true;
+  if (text == "false" || text == "off" || text == "no") return false;
+  if (!text.empty()) {
+    char* end = nullptr;
+    errno = 0;
+    const long long integer = std::strtoll(text.c_str(), &end, 10);
+    if (*end == '\0' && errno == 0) return integer;
+    errno = 0;
+    const double number = std::strtod(text.c_str(), &end);
+    if (*end == '\0' && errno == 0 && std::isfinite(number)) return number;
   }
   return text;
 }
 
-std::string serialize_observation_space(const envs::ObservationSpace& space) {
-  json j = {{"type", "Box"}, {"dtype", envs::to_string(space.dtype)}, {"shape", space.shape}};
-  if (space.dtype == envs::ObsDtype::UInt8) {
-    j["low"] = 0;
-    j["high"] = 255;
-  } else {
-    json low = json::array(), high = json::array();
-    for (float v : space.low) low.push_back(bound_value(v));
-    for (float v : space.high) high.push_back(bound_value(v));
-    j["low"] = low;
-    j["high"] = high;
+/// How Gymnasium registers the environments whose dynamics ilpo reproduces (to 1e-9, see
+/// tests/data/golden_README.md), so that Minari's recover_environment() builds Gymnasium's own.
+struct GymnasiumEnv {
+  const char* name;
+  const char* entry_point;
+  const char* vector_entry_point;        ///< nullptr: none registered
+  std::vector<const char*> bool_kwargs;  ///< ilpo parameters the constructor takes, as booleans
+  /// ilpo parameters Gymnasium fixes as class attributes: only their default can be expressed.
+  std::vector<std::pair<const char*, const char*>> fixed;
+};
+
+const std::vector<GymnasiumEnv>& gymnasium_envs() {
+  static const std::vector<GymnasiumEnv> envs = {
+      {"CartPole-v0",
+       "gymnasium.envs.classic_control.cartpole:CartPoleEnv",
+       "gymnasium.envs.classic_control.cartpole:CartPoleVectorEnv",
+       {"sutton_barto_reward"},
+       {}},
+      {"CartPole-v1",
+       "gymnasium.envs.classic_control.cartpole:CartPoleEnv",
+       "gymnasium.envs.classic_control.cartpole:CartPoleVectorEnv",
+       {"sutton_barto_reward"},
+       {}},
+      {"Acrobot-v1",
+       "gymnasium.envs.classic_control.acrobot:AcrobotEnv",
+       nullptr,
+       {},
+       {{"dynamics", "book"}, {"torque_noise_max", "0"}}},
+      {"MountainCar-v0",
+       "gymnasium.envs.classic_control.mountain_car:MountainCarEnv",
+       nullptr,
+       {},
+       {}},
+  };
+  return envs;
+}
+
+bool parse_bool(const std::string& text, bool& value) {
+  if (text == "true" || text == "1" || text == "on" || text == "yes") return value = true, true;
+  if (text == "false" || text == "0" || text == "off" || text == "no") return value = false, true;
+  return false;
+}
+
+/// Gymnasium's entry point and typed kwargs for `spec` built with `params`, when Gymnasium's own
+/// environment is the same one; nullptr otherwise.
+const GymnasiumEnv* gymnasium_equivalent(const envs::EnvSpec& spec, const envs::EnvParams& params,
+                                         ordered& kwargs) {
+  const GymnasiumEnv* found = nullptr;
+  for (const GymnasiumEnv& g : gymnasium_envs())
+    if (spec.name == g.name) found = &g;
+  if (!found) return nullptr;
+  kwargs = ordered::object();
+  for (const auto& [key, text] : params) {
+    if (key == envs::EnvRegistry::kMaxEpisodeStepsParam) continue;
+    bool flag = false;
+    if (std::find(found->bool_kwargs.begin(), found->bool_kwargs.end(), key) !=
+            found->bool_kwargs.end() &&
+        parse_bool(text, flag)) {
+      kwargs[key] = flag;
+      continue;
+    }
+    const auto fixed = std::find_if(found->fixed.begin(), found->fixed.end(),
+                                    [&](const auto& f) { return key == f.first; });
+    if (fixed != found->fixed.end() && typed_value(text) == typed_value(fixed->second)) continue;
+    return nullptr;  // a setting Gymnasium's constructor cannot express
   }
-  return dump_python_style(j);
+  return found;
 }
 
 std::string serialize_env_spec(const envs::EnvSpec& spec, const envs::EnvParams& params) {
-  json j = {{"id", spec.name},
-            {"entry_point", "ilpo:" + spec.name},
-            {"reward_threshold", spec.reward_threshold ? json(*spec.reward_threshold) : json()},
-            {"nondeterministic", false},
-            {"max_episode_steps", spec.max_episode_steps},
-            {"order_enforce", true},
-            {"disable_env_checker", false},
-            {"kwargs", params},
-            {"additional_wrappers", json::array()},
-            {"vector_entry_point", nullptr}};
-  return j.dump();
+  ordered kwargs;
+  const GymnasiumEnv* gym = gymnasium_equivalent(spec, params, kwargs);
+  if (!gym) {
+    kwargs = ordered::object();
+    for (const auto& [key, text] : params)
+      if (key != envs::EnvRegistry::kMaxEpisodeStepsParam) kwargs[key] = typed_value(text);
+  }
+  // The fields of Gymnasium's EnvSpec, in its order (EnvSpec.to_json).
+  const ordered j = {
+      {"id", spec.name},
+      {"entry_point", gym ? std::string(gym->entry_point) : kIlpoEntryPointPrefix + spec.name},
+      {"reward_threshold", spec.reward_threshold ? ordered(*spec.reward_threshold) : ordered()},
+      {"nondeterministic", false},
+      {"max_episode_steps", spec.max_episode_steps},
+      {"order_enforce", true},
+      {"disable_env_checker", false},
+      {"kwargs", kwargs},
+      {"additional_wrappers", ordered::array()},
+      {"vector_entry_point",
+       gym && gym->vector_entry_point ? ordered(gym->vector_entry_point) : ordered()}};
+  return python_dumps(j);
 }
 
 // ---- reading -------------------------------------------------------------------------------
@@ -162,7 +296,11 @@ class Reader {
     if (v.is_array()) {
       for (const json& item : v) flatten(item, out, what);
     } else {
-      out.push_back(static_cast<float>(number(v, what)));
+      const double d = number(v, what);  // float64 bounds beyond float32's range become inf
+      const double limit = std::numeric_limits<float>::max();
+      out.push_back(d > limit    ? std::numeric_limits<float>::infinity()
+                    : d < -limit ? -std::numeric_limits<float>::infinity()
+                                 : static_cast<float>(d));
     }
   }
 
@@ -176,18 +314,20 @@ class Reader {
     return values;
   }
 
-  envs::ObservationSpace observation_space(const json& root) const {
+  envs::ObservationSpace observation_space(const json& root, std::string& stored_dtype) const {
     const json space = document(root, "observation_space");
     const json& type = require(space, "type", "observation_space.");
     if (type != "Box") fail("observation_space.type is " + type.dump() + "; only Box is supported");
     const json& dtype = require(space, "dtype", "observation_space.");
     envs::ObservationSpace result;
-    if (dtype == "float32")
-      result.dtype = envs::ObsDtype::Float32;
+    if (dtype == "float32" || dtype == "float64" || dtype == "float16")
+      result.dtype = envs::ObsDtype::Float32;  // float64 and float16 are converted on reading
     else if (dtype == "uint8")
       result.dtype = envs::ObsDtype::UInt8;
     else
-      fail("observation_space.dtype is " + dtype.dump() + "; supported: float32, uint8");
+      fail("observation_space.dtype is " + dtype.dump() +
+           "; supported: float32, float64, float16 (read as float32), uint8 (images)");
+    stored_dtype = dtype.get<std::string>();
     const json& shape = require(space, "shape", "observation_space.");
     if (!shape.is_array() || shape.empty())
       fail("observation_space.shape must be a non-empty list, got " + shape.dump());
@@ -241,6 +381,9 @@ class Reader {
   }
 
   void env_spec(const json& root, DatasetMetadata& m) const {
+    // Minari writes no env_spec for a dataset made from buffers without an environment: the
+    // name stays empty and the runner decides (run_demonstrations.cpp).
+    if (const auto it = root.find("env_spec"); it == root.end() || it->is_null()) return;
     const json spec = document(root, "env_spec");
     const json& id = require(spec, "id", "env_spec.");
     if (!id.is_string() || id.get<std::string>().empty())
@@ -291,6 +434,49 @@ class Reader {
     }
     if (const auto v = p.find("expert_clean_return"); v != p.end() && !v->is_null())
       out.expert_clean_return = number(*v, "provenance.expert_clean_return");
+    if (const auto v = p.find("random_return"); v != p.end() && !v->is_null())
+      out.random_return = number(*v, "provenance.random_return");
+    out.clean_episodes = episode_count(p, "clean_episodes");
+    out.random_episodes = episode_count(p, "random_episodes");
+  }
+
+  int episode_count(const json& p, const char* key) const {
+    const auto v = p.find(key);
+    if (v == p.end() || v->is_null()) return 0;
+    if (!v->is_number_unsigned() || v->get<uint64_t>() > INT32_MAX)
+      fail(std::string("provenance.") + key + " must be a non-negative integer, got " + v->dump());
+    return static_cast<int>(v->get<uint64_t>());
+  }
+
+  /// Minari's descriptive keys and reference scores (all optional). A dataset without ilpo's
+  /// provenance takes its demonstrator's return from ref_max_score, as Minari defines it.
+  void minari_fields(const json& root, DatasetMetadata& m) const {
+    DatasetProvenance& out = m.provenance;
+    auto text = [&](const char* key, std::string& field) {
+      const auto v = root.find(key);
+      if (v == root.end() || v->is_null()) return;
+      if (!v->is_string()) fail(std::string("'") + key + "' must be a string, got " + v->dump());
+      field = v->get<std::string>();
+    };
+    text("algorithm_name", out.algorithm_name);
+    text("code_permalink", out.code_permalink);
+    text("description", out.description);
+    if (const auto v = root.find("author"); v != root.end() && !v->is_null()) {
+      if (v->is_string()) {
+        out.authors = {v->get<std::string>()};
+      } else if (v->is_array() &&
+                 std::all_of(v->begin(), v->end(), [](const json& a) { return a.is_string(); })) {
+        out.authors = v->get<std::vector<std::string>>();
+      } else {
+        fail("'author' must be a string or a list of strings, got " + v->dump());
+      }
+    }
+    if (const auto v = root.find("ref_max_score");
+        v != root.end() && !v->is_null() && !out.expert_clean_return)
+      out.expert_clean_return = number(*v, "ref_max_score");
+    if (const auto v = root.find("ref_min_score");
+        v != root.end() && !v->is_null() && !out.random_return)
+      out.random_return = number(*v, "ref_min_score");
   }
 
  private:
@@ -299,28 +485,62 @@ class Reader {
 
 }  // namespace
 
+bool is_minari_dataset_id(const std::string& id) {
+  // Minari's DATASET_ID_RE (minari/dataset/minari_dataset.py) with the version made compulsory:
+  // parse_dataset_id calls int() on it. Python's \w is Unicode-aware; ASCII is a subset.
+  static const std::regex pattern(R"(^(?:([-_\w][-_\w/]*[-_\w]+)/)?([-_\w]+?)-v(\d+)$)");
+  return std::regex_match(id, pattern);
+}
+
+std::string minari_id_part(const std::string& text, bool drop_version) {
+  static const std::regex version_suffix("-v[0-9]+$");
+  const std::string base = drop_version ? std::regex_replace(text, version_suffix, "") : text;
+  std::string out;
+  for (char c : base) {
+    const auto u = static_cast<unsigned char>(c);
+    out += std::isalnum(u) || c == '_' || c == '-' ? static_cast<char>(std::tolower(u)) : '-';
+  }
+  return out;
+}
+
 std::string metadata_to_json(const DatasetMetadata& m) {
   const DatasetProvenance& p = m.provenance;
-  json provenance = {
-      {"env_name", p.env_name},
-      {"env_params", p.env_params},
-      {"expert", p.expert},
-      {"noise", p.noise},
-      {"seed", p.seed},
-      {"expert_clean_return", p.expert_clean_return ? json(*p.expert_clean_return) : json()},
-      {"ilpo_version", p.ilpo_version},
-      {"created", p.created}};
-  json root = {
-      {"dataset_id", p.dataset_id},
-      {"total_episodes", m.total_episodes},
-      {"total_steps", m.total_steps},
-      {"data_format", "hdf5"},
-      {"observation_space", serialize_observation_space(m.env_spec.observation_space)},
-      {"action_space",
-       json({{"type", "Discrete"}, {"dtype", "int64"}, {"start", 0}, {"n", m.env_spec.num_actions}})
-           .dump()},
-      {"env_spec", serialize_env_spec(m.env_spec, p.env_params)},
-      {"provenance", provenance}};
+  auto optional = [](const std::optional<double>& v) { return v ? ordered(*v) : ordered(); };
+  ordered provenance = {{"env_name", p.env_name},
+                        {"env_params", p.env_params},
+                        {"expert", p.expert},
+                        {"noise", p.noise},
+                        {"seed", p.seed},
+                        {"expert_clean_return", optional(p.expert_clean_return)},
+                        {"clean_episodes", p.clean_episodes},
+                        {"random_return", optional(p.random_return)},
+                        {"random_episodes", p.random_episodes},
+                        {"ilpo_version", p.ilpo_version},
+                        {"created", p.created}};
+  // Minari's keys first, in the order its own writer leaves them.
+  ordered root = {{"total_episodes", m.total_episodes},
+                  {"total_steps", m.total_steps},
+                  {"data_format", "hdf5"},
+                  {"jpeg_encoding", false},  // frames are raw uint8 arrays, never JPEG
+                  {"observation_space", serialize_observation_space(m.env_spec.observation_space)},
+                  {"action_space", python_dumps(ordered({{"type", "Discrete"},
+                                                         {"dtype", "int64"},
+                                                         {"start", 0},
+                                                         {"n", m.env_spec.num_actions}}))},
+                  {"env_spec", serialize_env_spec(m.env_spec, p.env_params)},
+                  {"dataset_id", p.dataset_id},
+                  {"minari_version", kMinariFormatVersion},
+                  {"author", p.authors},
+                  {"algorithm_name", p.algorithm_name},
+                  {"code_permalink", p.code_permalink},
+                  {"description", p.description}};
+  if (p.random_return && p.expert_clean_return) {
+    root["ref_min_score"] = *p.random_return;
+    root["ref_max_score"] = *p.expert_clean_return;
+    if (p.random_episodes == p.clean_episodes)
+      root["num_episodes_average_score"] = p.clean_episodes;
+  }
+  root["provenance"] = provenance;
   return root.dump(2) + "\n";
 }
 
@@ -337,10 +557,11 @@ DatasetMetadata metadata_from_json(const std::string& text, const std::string& s
   }
   if (const auto format = root.find("data_format"); format != root.end() && *format != "hdf5")
     reader.fail("data_format is " + format->dump() + "; only hdf5 is supported");
-  m.env_spec.observation_space = reader.observation_space(root);
+  m.env_spec.observation_space = reader.observation_space(root, m.stored_observation_dtype);
   m.env_spec.num_actions = reader.num_actions(root);
   reader.env_spec(root, m);
   reader.provenance(root, m);
+  reader.minari_fields(root, m);
   return m;
 }
 

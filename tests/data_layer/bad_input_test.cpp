@@ -109,6 +109,7 @@ TEST_CASE("damaged episodes written by h5py are rejected naming the file", "[dat
       {"float_actions", "episode_2/actions has type float64"},
       {"bad_flag", "episode_2/terminations[0] = 2"},
       {"nested_obs", "episode_2/observations is not a dataset"},
+      {"jpeg", "JPEG-encoded frames? Minari encodes image observations by default"},
   };
   for (const auto& [mode, expected] : cases) {
     INFO("mode " << mode);

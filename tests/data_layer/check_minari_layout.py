@@ -3,8 +3,17 @@
 Usage: check_minari_layout.py DATASET_DIR
 Exits 1 with a message on the first problem; on success prints one JSON line of checksums
 (episodes, steps, observation/action/reward sums, flag counts) for the C++ test to compare.
+
+Besides the HDF5 layout it applies the rules Minari 0.5.3's own reader applies (MinariStorage.read,
+minari.serialization.deserialize_space, MinariDataset.__init__ and parse_dataset_id) and that
+Gymnasium's Box and EnvSpec impose, re-stated here so that the check needs neither package:
+the keys Minari reads, spaces stored as JSON strings, Box bounds that np.array(bounds, dtype)
+turns into arrays of the space's shape, a dataset id of the form (namespace/)name-vN, a
+supported minari_version, jpeg_encoding false for image spaces, an env spec with exactly
+EnvSpec's fields, and for classic control Gymnasium's own entry point with typed kwargs.
 """
 import json
+import re
 import sys
 
 import h5py
@@ -16,16 +25,113 @@ def fail(message):
     sys.exit(1)
 
 
+# minari/dataset/minari_dataset.py (0.5.3)
+VERSION_RE = r"(?:-v(?P<version>\d+))"
+DATASET_NAME_RE = r"(?:(?P<dataset>[-_\w]+?))"
+NAMESPACE_RE = r"(?:(?P<namespace>[-_\w][-_\w/]*[-_\w]+)\/)"
+DATASET_ID_RE = re.compile(rf"^{NAMESPACE_RE}?{DATASET_NAME_RE}{VERSION_RE}?$")
+# minari/__init__.py (0.5.3)
+SUPPORTED_DATASET_VERSIONS = {"0.4.0", "0.4.1", "0.4.2", "0.4.3", "0.5.0", "0.5.1", "0.5.2",
+                              "0.5.3"}
+# The fields of gymnasium.envs.registration.EnvSpec that to_json writes.
+GYMNASIUM_FIELDS = {"id", "entry_point", "reward_threshold", "nondeterministic",
+                    "max_episode_steps", "order_enforce", "disable_env_checker", "kwargs",
+                    "additional_wrappers", "vector_entry_point"}
+# Gymnasium's registrations of the environments ilpo reproduces, and their constructors' kwargs.
+GYMNASIUM_ENVS = {
+    "CartPole-v0": ("gymnasium.envs.classic_control.cartpole:CartPoleEnv", {"sutton_barto_reward"}),
+    "CartPole-v1": ("gymnasium.envs.classic_control.cartpole:CartPoleEnv", {"sutton_barto_reward"}),
+    "Acrobot-v1": ("gymnasium.envs.classic_control.acrobot:AcrobotEnv", set()),
+    "MountainCar-v0": ("gymnasium.envs.classic_control.mountain_car:MountainCarEnv", set()),
+}
+
+
+def parse_dataset_id(dataset_id):
+    """Minari's parse_dataset_id: the version is optional in the regex but int() needs it."""
+    match = DATASET_ID_RE.fullmatch(dataset_id)
+    if not match or match.group("version") is None:
+        fail("dataset_id %r is not (namespace/)name-vN as Minari parses it" % dataset_id)
+    return match.group("namespace", "dataset", "version")
+
+
+def box_bounds(space, key):
+    """As Minari's _deserialize_box and Gymnasium's Box: np.array(bounds, dtype) of the shape."""
+    shape = tuple(space["shape"])
+    bounds = np.array(space[key], dtype=space["dtype"])
+    if bounds.shape != shape:
+        fail("observation_space.%s has shape %s as Minari reads it, expected %s"
+             % (key, bounds.shape, shape))
+    return bounds
+
+
+def is_image_space(space, low, high):
+    """minari.dataset.minari_storage.is_image_space."""
+    shape = space["shape"]
+    return (len(shape) in (2, 3) and shape[0] >= 32 and shape[1] >= 32
+            and space["dtype"] == "uint8" and np.all(low == 0) and np.all(high == 255))
+
+
+def check_env_spec(env_spec):
+    if set(env_spec.keys()) != GYMNASIUM_FIELDS:
+        fail("env_spec fields differ from Gymnasium's EnvSpec: %s" % sorted(env_spec.keys()))
+    if not isinstance(env_spec["additional_wrappers"], list):
+        fail("env_spec.additional_wrappers must be a list")
+    kwargs = env_spec["kwargs"]
+    if not isinstance(kwargs, dict) or "max_episode_steps" in kwargs:
+        fail("env_spec.kwargs must be a dict without max_episode_steps: %r" % (kwargs,))
+    steps = env_spec["max_episode_steps"]
+    if not isinstance(steps, int) or isinstance(steps, bool) or steps <= 0:
+        fail("env_spec.max_episode_steps must be a positive integer: %r" % (steps,))
+    gym = GYMNASIUM_ENVS.get(env_spec["id"])
+    if gym is not None and env_spec["entry_point"].startswith("gymnasium."):
+        entry_point, accepted = gym
+        if env_spec["entry_point"] != entry_point:
+            fail("env_spec.entry_point %r, Gymnasium's is %r" % (env_spec["entry_point"], entry_point))
+        for key, value in kwargs.items():
+            if key not in accepted:
+                fail("%s's constructor takes no kwarg %r" % (entry_point, key))
+            if not isinstance(value, bool):
+                fail("env_spec.kwargs.%s must be a JSON boolean, got %r" % (key, value))
+    elif not env_spec["entry_point"].startswith("ilpo:"):
+        fail("env_spec.entry_point %r is neither Gymnasium's nor ilpo:" % env_spec["entry_point"])
+    for key, value in kwargs.items():
+        if isinstance(value, str) and (value in ("true", "false") or looks_numeric(value)):
+            fail("env_spec.kwargs.%s is the string %r, expected a typed value" % (key, value))
+
+
+def looks_numeric(text):
+    try:
+        float(text)
+        return True
+    except ValueError:
+        return False
+
+
 def main(dataset_dir):
     with open(dataset_dir + "/data/metadata.json") as f:
         meta = json.load(f)
-    for key in ["total_episodes", "total_steps", "dataset_id", "observation_space",
-                "action_space", "env_spec", "data_format", "provenance"]:
+    # MinariStorage.read and MinariDataset.__init__ index these; provenance is ilpo's own.
+    for key in ["total_episodes", "total_steps", "dataset_id", "minari_version", "observation_space",
+                "action_space", "env_spec", "data_format", "jpeg_encoding", "provenance"]:
         if key not in meta:
             fail("metadata.json lacks " + key)
     for key in ["observation_space", "action_space", "env_spec"]:
         if not isinstance(meta[key], str):
             fail(key + " is not a JSON string as in Minari")
+    if meta["data_format"] != "hdf5":
+        fail("data_format is not hdf5")
+    if not isinstance(meta["minari_version"], str) or \
+            meta["minari_version"] not in SUPPORTED_DATASET_VERSIONS:
+        fail("minari_version %r is not one Minari 0.5.3 supports" % (meta["minari_version"],))
+    parse_dataset_id(meta["dataset_id"])
+    for key in ["algorithm_name", "code_permalink"]:
+        if not isinstance(meta.get(key), str):
+            fail(key + " must be a string")
+    if not isinstance(meta.get("author"), list) or not all(isinstance(a, str) for a in meta["author"]):
+        fail("author must be a list of strings (Minari stores its set as one)")
+    refs = [k for k in ("ref_min_score", "ref_max_score") if k in meta]
+    if refs and (len(refs) != 2 or not all(isinstance(meta[k], (int, float)) for k in refs)):
+        fail("ref_min_score and ref_max_score must both be numbers")
     obs_space = json.loads(meta["observation_space"])
     act_space = json.loads(meta["action_space"])
     env_spec = json.loads(meta["env_spec"])
@@ -33,21 +139,19 @@ def main(dataset_dir):
         fail("unexpected space types")
     if act_space["dtype"] != "int64" or act_space["start"] != 0:
         fail("action space is not Discrete int64 from 0")
-    gymnasium_fields = {"id", "entry_point", "reward_threshold", "nondeterministic",
-                        "max_episode_steps", "order_enforce", "disable_env_checker", "kwargs",
-                        "additional_wrappers", "vector_entry_point"}
-    if set(env_spec.keys()) != gymnasium_fields:
-        fail("env_spec fields differ from Gymnasium's EnvSpec: %s" % sorted(env_spec.keys()))
+    check_env_spec(env_spec)
     shape = tuple(obs_space["shape"])
     images = obs_space["dtype"] == "uint8"
+    low, high = box_bounds(obs_space, "low"), box_bounds(obs_space, "high")
     if images:
-        if obs_space["low"] != 0 or obs_space["high"] != 255 or len(shape) != 3:
+        if len(shape) != 3 or not np.all(low == 0) or not np.all(high == 255):
             fail("image space must be uint8 (H, W, C) with bounds 0..255")
+        if is_image_space(obs_space, low, high) and meta["jpeg_encoding"] is not False:
+            fail("jpeg_encoding must be false: the frames are raw arrays")
     else:
         if obs_space["dtype"] != "float32":
             fail("vector observations must be float32")
-        low = np.array(obs_space["low"], dtype=np.float32)  # Python's json reads Infinity
-        if low.shape != shape or not np.all(low <= np.array(obs_space["high"], np.float32)):
+        if not np.all(low <= high):
             fail("bad bounds %r" % (obs_space["low"],))
     n = act_space["n"]
 

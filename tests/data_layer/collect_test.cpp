@@ -81,7 +81,7 @@ TEST_CASE("collect records noisy CartPole demonstrations with provenance", "[dat
   CHECK(p.expert == "scripted");
   CHECK(p.noise == 0.25);
   CHECK(p.seed == 7);
-  CHECK(p.dataset_id == "ilpo/CartPole-v1/scripted-noise0.25-seed7");
+  CHECK(p.dataset_id == "ilpo/cartpole-scripted-noise25-seed7-v0");
   CHECK(s.std_return >= 0.0);
 }
 

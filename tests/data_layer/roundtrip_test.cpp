@@ -121,7 +121,7 @@ TEST_CASE("metadata.json is Minari's layout and accepts Python's Infinity", "[da
     CHECK(j.contains(key));
   REQUIRE(j["observation_space"].is_string());  // Minari stores spaces as JSON strings
   CHECK(j["observation_space"].get<std::string>().find("-Infinity") != std::string::npos);
-  CHECK(j["action_space"].get<std::string>().find("\"n\":2") != std::string::npos);
+  CHECK(j["action_space"].get<std::string>().find("\"n\": 2") != std::string::npos);
 
   const DatasetMetadata back = metadata_from_json(text, "m.json");
   CHECK(back.env_spec.observation_space.low == m.env_spec.observation_space.low);

@@ -86,7 +86,7 @@ inline std::vector<Episode> rollout(const std::string& env_name, const envs::Env
 
 inline DatasetProvenance test_provenance() {
   DatasetProvenance p;
-  p.dataset_id = "ilpo/CartPole-v1/test";
+  p.dataset_id = "ilpo/cartpole-test-v0";
   p.env_name = "CartPole-v1";
   p.env_params = {{"max_episode_steps", "40"}};
   p.expert = "scripted";

@@ -14,7 +14,15 @@ and env spec are JSON strings, with an Infinity bound as Python's json writes it
 
 MODE (default "good") damages one thing, for the reader's error tests: missing_group,
 missing_dataset, obs_rows, obs_dtype, nan_obs, zero_length, action_count, reward_rows,
-float_actions, bad_flag, nested_obs.
+float_actions, bad_flag, nested_obs, jpeg (image observations stored as variable-length JPEG
+byte strings, as Minari's jpeg_encoding does). Other modes are other layouts that Minari itself
+writes and that must load:
+  minari    metadata.json exactly as Minari 0.5.3's writer leaves it (json.dump in one line, Box
+            bounds as full lists from tolist(), jpeg_encoding, author as a list,
+            ref_min_score / ref_max_score, a Gymnasium entry point, Infinity bounds)
+  float64   a Box float64 observation space with float64 observations (a Gymnasium env that
+            observes float64); the values are the good ones
+  no_env_spec  no env_spec key (Minari's create_dataset_from_buffers without an env)
 """
 import json
 import os
@@ -63,8 +71,15 @@ def main(dataset_dir, mode):
             g.attrs["id"] = e
             g.attrs["total_steps"] = steps
             total_steps += steps
+            if mode == "float64":
+                obs = obs.astype(np.float64)
             if mode == "nested_obs" and e == 2:
                 g.create_group("observations").create_dataset("x", data=obs)
+            elif mode == "jpeg":
+                frames = np.empty(len(obs), dtype=object)
+                for i in range(len(obs)):
+                    frames[i] = np.frombuffer(b"\xff\xd8 not really a JPEG %d" % i, np.uint8)
+                g.create_dataset("observations", data=frames, dtype=h5py.vlen_dtype(np.uint8))
             else:
                 g.create_dataset("observations", data=obs, chunks=True, maxshape=(None, 3))
             if actions.dtype.kind == "i":
@@ -81,8 +96,13 @@ def main(dataset_dir, mode):
             if not (mode == "missing_dataset" and e == 2):
                 g.create_dataset("truncations", data=trunc)
 
-    obs_space = {"type": "Box", "dtype": "float32", "shape": [3],
+    obs_space = {"type": "Box", "dtype": "float64" if mode == "float64" else "float32",
+                 "shape": [3],
                  "low": [-float("inf"), -10.0, 0.0], "high": [float("inf"), 10.0, 1.5]}
+    if mode == "jpeg":
+        obs_space = {"type": "Box", "dtype": "uint8", "shape": [32, 32, 3],
+                     "low": np.zeros((32, 32, 3), np.uint8).tolist(),
+                     "high": np.full((32, 32, 3), 255, np.uint8).tolist()}
     env_spec = {"id": "Toy-v0", "entry_point": "toy:Toy", "reward_threshold": 12.5,
                 "nondeterministic": False, "max_episode_steps": 9, "order_enforce": True,
                 "disable_env_checker": False, "kwargs": {"size": 3, "mode": "easy"},
@@ -97,6 +117,27 @@ def main(dataset_dir, mode):
         "action_space": json.dumps({"type": "Discrete", "dtype": "int64", "start": 0, "n": 2}),
         "env_spec": json.dumps(env_spec),
     }
+    if mode == "no_env_spec":
+        del metadata["env_spec"]
+    if mode == "jpeg":
+        metadata["jpeg_encoding"] = True
+    if mode == "minari":
+        # As MinariStorage.new then update_metadata write it (key order, one line).
+        env_spec["entry_point"] = "gymnasium.envs.classic_control.cartpole:CartPoleEnv"
+        env_spec["kwargs"] = {"sutton_barto_reward": False}
+        metadata = {
+            "total_episodes": 3, "total_steps": total_steps, "data_format": "hdf5",
+            "jpeg_encoding": True,
+            "observation_space": json.dumps(obs_space),
+            "action_space": metadata["action_space"],
+            "env_spec": json.dumps(env_spec),
+            "dataset_id": "toy/minari-written-v3", "algorithm_name": "random",
+            "author": ["A. Person", "B. Person"], "author_email": ["a@example.org"],
+            "code_permalink": "https://example.org/code", "description": "toy",
+            "minari_version": "0.5.3", "eval_env_spec": json.dumps(env_spec),
+            "ref_max_score": 30.5, "ref_min_score": 4.25, "num_episodes_average_score": 100,
+            "dataset_size": 0.1,
+        }
     with open(dataset_dir + "/data/metadata.json", "w") as f:
         json.dump(metadata, f)
 

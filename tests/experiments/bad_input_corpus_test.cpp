@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "child_process.h"
 #include "cli_support.h"
@@ -34,6 +35,15 @@ std::vector<std::string> tiny_run(const TempDir& tmp, const std::string& out) {
           "--set", "schedule.interactions=0",
           "--set", "schedule.eval_episodes=1",
           "--out", out};
+}
+
+/// `ilpo run` of the default config on `dataset`, one epoch of step 1 and no interactions.
+ChildResult train_briefly(const TempDir& tmp, const std::string& dataset, const std::string& out) {
+  std::vector<std::string> args{"run",           "--set", "demos.path=" + dataset, "--set",
+                                "ilpo.epochs=1", "--set", "ilpo.batch_size=8"};
+  const auto rest = tiny_run(tmp, out);
+  args.insert(args.end(), rest.begin(), rest.end());
+  return run_ilpo_child(args, tmp.path);
 }
 
 void check_rejected(const ChildResult& r, const std::string& expected, const std::string& names,
@@ -105,17 +115,30 @@ TEST_CASE("the corpus's undamaged dataset runs, so the damage is what the others
           "[run][cli][bad-input]") {
   TempDir tmp("bad-control");
   const std::string out = tmp.str() + "/out";
-  std::vector<std::string> args{"run",
-                                "--set",
-                                "demos.path=" + data_file("bad/datasets/valid"),
-                                "--set",
-                                "ilpo.epochs=1",
-                                "--set",
-                                "ilpo.batch_size=8"};
-  const auto rest = tiny_run(tmp, out);
-  args.insert(args.end(), rest.begin(), rest.end());
-  const auto r = run_ilpo_child(args, tmp.path);
+  const auto r = train_briefly(tmp, data_file("bad/datasets/valid"), out);
   INFO(r.describe() << "\n" << r.out << r.err);
   CHECK(r.exit_status == 0);
+  CHECK(fs::exists(out + "/curves.csv"));
+}
+
+TEST_CASE("a dataset without env_spec runs on the config's env when the spaces match",
+          "[run][cli][bad-input]") {
+  // Minari writes no env_spec for a dataset made from buffers alone; the corpus's no_env_spec
+  // case is the mismatch, refused with the --set env.name to give.
+  TempDir tmp("no-env-spec");
+  const fs::path dataset = tmp.path / "dataset";
+  fs::copy(data_file("bad/datasets/valid"), dataset, fs::copy_options::recursive);
+  const fs::path meta = dataset / "data" / "metadata.json";
+  std::ifstream in(meta);
+  nlohmann::json j = nlohmann::json::parse(in);
+  in.close();
+  j.erase("env_spec");
+  j.erase("provenance");
+  std::ofstream(meta, std::ios::trunc) << j.dump(2);
+  const std::string out = tmp.str() + "/out";
+  const auto r = train_briefly(tmp, dataset.string(), out);
+  INFO(r.describe() << "\n" << r.out << r.err);
+  CHECK(r.exit_status == 0);
+  CHECK_THAT(r.out, Catch::Contains("metadata.json has no env_spec; the config's env CartPole-v1"));
   CHECK(fs::exists(out + "/curves.csv"));
 }

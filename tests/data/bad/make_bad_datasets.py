@@ -129,6 +129,20 @@ def variants():
     def set_space(space, key, value):
         return lambda m: m[space].__setitem__(key, value)
 
+    def acrobot_shaped(out):
+        # Six columns and three actions, as Acrobot-v1 observes and acts.
+        for _, fields in out:
+            fields["observations"] = np.tile(fields["observations"][:, :1], (1, 6)) * 0.1
+            fields["actions"] = fields["actions"] + 1
+
+    def without_env_spec(m):
+        del m["env_spec"]
+        del m["provenance"]
+        m["observation_space"]["shape"] = [6]
+        m["observation_space"]["low"] = [-1.0] * 4 + [-12.566370964050293, -28.274333953857422]
+        m["observation_space"]["high"] = [1.0] * 4 + [12.566370964050293, 28.274333953857422]
+        m["action_space"]["n"] = 3
+
     ep2 = episode(2)
     return [
         ("valid", "", eps(), meta()),
@@ -164,6 +178,9 @@ def variants():
          meta(combine(set_space("env_spec", "id", "Acrobot-v1"),
                       lambda m: m["provenance"].__setitem__("env_name", "Acrobot-v1")))),
         ("no_metadata", "metadata.json", eps(), None),
+        ("no_env_spec", "no env_spec says which environment recorded it, and its spaces "
+         "(float32 [6], 3 actions) are not CartPole-v1's (float32 [4], 2 actions): "
+         "give --set env.name=Acrobot-v1", eps(acrobot_shaped), meta(without_env_spec)),
     ]
 
 
