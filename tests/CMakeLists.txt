@@ -34,3 +34,14 @@ ilpo_add_test_suite(test_experiments experiments ilpo_experiments)
 if(TARGET test_experiments)
   add_dependencies(test_experiments ilpo)  # its tests run the command line
 endif()
+
+# Farama's Minari itself, both ways (tests/data_layer/real_minari_test.py): runs where Python can
+# import minari and gymnasium, installed or from the folders ILPO_MINARI_REF names (docs/datasets.md);
+# elsewhere it exits 77 and CTest reports it as skipped, not passed.
+if(TARGET ilpo)
+  add_test(NAME minari_real_both_ways
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/data_layer/real_minari_test.py
+                   $<TARGET_FILE:ilpo> ${PROJECT_SOURCE_DIR}/configs/cartpole_ilpo.yaml)
+  set_tests_properties(minari_real_both_ways
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()
