@@ -102,11 +102,11 @@ void add_collect_command(CLI::App& app) {
   cmd->add_option("--clean-episodes", args->clean_episodes,
                   "Noise-free episodes measuring the expert's return, Minari's ref_max_score "
                   "(0: skip)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str();
   cmd->add_option("--random-episodes", args->random_episodes,
                   "Episodes of uniformly random actions measuring Minari's ref_min_score (0: skip)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->capture_default_str();
   cmd->add_option("--dataset-id", args->dataset_id,
                   "Minari dataset id NAMESPACE/NAME-vN (default: "
