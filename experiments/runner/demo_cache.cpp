@@ -11,6 +11,7 @@
 
 #include "envs/input_error.h"
 #include "experiments/runner/interrupt.h"
+#include "experiments/runner/run_record.h"
 #include "ilpo/data/collect.h"
 #include "ilpo/data/file_lock.h"
 
@@ -88,6 +89,7 @@ std::string resolve_demonstrations(const config::ExperimentConfig& config) {
   options.steps = config.demos.steps;
   options.noise = config.demos.noise;
   options.seed = config.demos.seed;
+  options.code_permalink = default_code_permalink();
   const auto summary = data::collect_demonstrations(
       config.env.name, config.env.params, config.demos.expert, options, dir, /*overwrite=*/false,
       // Between episodes; an interrupted generation removes its partial directory.
