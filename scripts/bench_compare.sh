@@ -39,7 +39,8 @@ if [[ ! -f "$reference" ]]; then
   echo "bench_compare: reference script not found at $reference (pass --reference PATH/TO/ref_ilpo_step1.py)" >&2
   exit 2
 fi
-python=/usr/bin/python3  # Debian's, which has python3-torch
+. "$(dirname "$0")/python_env.sh"
+python=$ILPO_PYTHON  # Debian's by default, which has python3-torch
 if ! "$python" -c 'import torch' 2>/dev/null; then
   echo "bench_compare: $python cannot import torch (Debian package python3-torch)" >&2
   exit 2

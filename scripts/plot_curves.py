@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Learning curves from a curves.csv written by `ilpo run` or `ilpo sweep`, drawn to a PNG.
 
 usage: scripts/plot_curves.py CURVES.csv --out FIG.png [--group-by COLUMN ...] [--title TEXT]
@@ -18,6 +18,7 @@ import os
 import sys
 from collections import OrderedDict
 
+from requires import require
 from curves_csv import (REFERENCE_METHODS, BadInput, group_label, mean_and_halfwidth, read_rows,
                         swept_columns, varying_columns)
 
@@ -48,7 +49,7 @@ def score_transform(curves):
 
 
 def plot(panels, out, title, use_score):
-    import matplotlib
+    matplotlib = require("matplotlib")
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
@@ -105,6 +106,7 @@ def main(argv):
     parser.add_argument("--score", action="store_true", help="normalise by random and expert")
     parser.add_argument("--methods", default="", help="comma-separated methods to draw")
     args = parser.parse_args(argv)
+    require("matplotlib")  # before reading anything: a missing module is one line, exit 2
     try:
         header, rows = read_rows(args.curves)
         columns = (args.group_by if args.group_by is not None else

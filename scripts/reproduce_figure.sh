@@ -34,11 +34,12 @@ done
 
 scripts/setup.sh --check 2>/dev/null || scripts/setup.sh
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
+. scripts/python_env.sh
 start=$(date +%s)
 build/ilpo sweep "$config" --jobs "$jobs" --out "$out" "${sweep_args[@]}"
-/usr/bin/python3 scripts/plot_curves.py "$out/curves.csv" --out "$out/$name.png" --title "$name"
-/usr/bin/python3 scripts/plot_curves.py "$out/curves.csv" --out "$out/${name}_score.png" \
+"$ILPO_PYTHON" scripts/plot_curves.py "$out/curves.csv" --out "$out/$name.png" --title "$name"
+"$ILPO_PYTHON" scripts/plot_curves.py "$out/curves.csv" --out "$out/${name}_score.png" \
   --title "$name (score)" --score || true  # sweeps without random/expert rows have no score
-/usr/bin/python3 scripts/results_table.py "$out/curves.csv" > "$out/table.md"
+"$ILPO_PYTHON" scripts/results_table.py "$out/curves.csv" > "$out/table.md"
 cat "$out/table.md"
 echo "reproduce_figure.sh: $name done in $(( $(date +%s) - start )) s; results in $out"

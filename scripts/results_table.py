@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """A Markdown table of returns at chosen interaction counts from a curves.csv (`ilpo run` or
 `ilpo sweep`): per environment and curve (method, plus any swept key that varies), the mean return
 over seeds with its 95% confidence half-width, and the number of seeds.

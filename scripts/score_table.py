@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Mean return and score (R - R_random) / (R_expert - R_random) over seeds at chosen interaction
 counts, from a results directory written by `ilpo run` (curves.csv + summary.csv).
 

@@ -3,6 +3,19 @@
 # asked for by tag (scripts/test.sh --slow).
 include(Catch)
 
+# The Python the tests run (tests/test_environment.h; $ILPO_PYTHON overrides it at test time, as
+# it does for the scripts, scripts/python_env.sh): Debian's /usr/bin/python3 when it has h5py.
+if(NOT ILPO_PYTHON)
+  execute_process(COMMAND /usr/bin/python3 -c "import h5py" RESULT_VARIABLE _ilpo_h5py
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(_ilpo_h5py EQUAL 0)
+    set(_ilpo_python /usr/bin/python3)
+  else()
+    find_program(_ilpo_python NAMES python3)
+  endif()
+  set(ILPO_PYTHON "${_ilpo_python}" CACHE FILEPATH "Python with h5py, numpy, matplotlib for tests")
+endif()
+
 add_library(ilpo_catch_main STATIC catch_main.cpp)
 target_link_libraries(ilpo_catch_main PUBLIC Catch2::Catch2)
 
@@ -16,9 +29,12 @@ function(ilpo_add_test_suite name dir)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     ILPO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    ILPO_BINARY="$<TARGET_FILE:ilpo>")
+    ILPO_BINARY="$<TARGET_FILE:ilpo>"
+    ILPO_DEFAULT_PYTHON="${ILPO_PYTHON}")
   ilpo_set_warnings(${name})
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
+  # ILPO_SKIP prints the marker: a test that could not run is reported as skipped, not passed.
+  catch_discover_tests(${name} TEST_PREFIX "${name}: "
+                       PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "ILPO_TEST_SKIPPED: ")
 endfunction()
 
 ilpo_add_test_suite(test_envs envs ilpo_envs)
@@ -40,8 +56,19 @@ endif()
 # elsewhere it exits 77 and CTest reports it as skipped, not passed.
 if(TARGET ilpo)
   add_test(NAME minari_real_both_ways
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/data_layer/real_minari_test.py
+           COMMAND ${ILPO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/data_layer/real_minari_test.py
                    $<TARGET_FILE:ilpo> ${PROJECT_SOURCE_DIR}/configs/cartpole_ilpo.yaml)
   set_tests_properties(minari_real_both_ways
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
+
+# CTest splits a test name at ';' (a CMake list), and each half then matches no Catch test and
+# passes without running anything: a name with ';' is refused here instead.
+set(_ilpo_suites)
+foreach(suite test_envs test_data test_core test_experiments)
+  if(TARGET ${suite})
+    string(APPEND _ilpo_suites " $<TARGET_FILE:${suite}>")
+  endif()
+endforeach()
+add_test(NAME test_names_have_no_semicolon
+         COMMAND sh -c "for s in ${_ilpo_suites}; do \"$s\" --list-test-names-only || exit 1; done | grep ';' && exit 1 || exit 0")

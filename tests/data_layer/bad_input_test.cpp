@@ -93,10 +93,8 @@ TEST_CASE("missing, truncated or foreign files are reported with their path", "[
 }
 
 TEST_CASE("damaged episodes written by h5py are rejected naming the file", "[data][python]") {
-  if (!python_h5py_available()) {
-    WARN("skipped: /usr/bin/python3 with h5py and numpy is not available");
-    return;
-  }
+  if (!python_has("h5py, numpy"))
+    ILPO_SKIP(test_python() << " cannot import h5py and numpy (python3-h5py, python3-numpy)");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"missing_group", "missing group episode_1"},
       {"missing_dataset", "missing dataset episode_2/truncations"},

@@ -117,10 +117,7 @@ TEST_CASE("collect rejects bad options before writing anything", "[data]") {
 }
 
 TEST_CASE("ilpo collect writes a dataset and reports bad input in one line", "[data][cli]") {
-  if (!fs::exists(ILPO_BINARY)) {
-    WARN("skipped: " ILPO_BINARY " is not built (build the ilpo target)");
-    return;
-  }
+  if (!fs::exists(ILPO_BINARY)) ILPO_SKIP(ILPO_BINARY " is not built (build the ilpo target)");
   TempDir tmp;
   const std::string dir = tmp / "cli";
   const std::string log = tmp / "log";

@@ -220,10 +220,8 @@ TEST_CASE("metadata in the forms ilpo wrote before still reads", "[data][minari]
 
 TEST_CASE("Minari's own layouts load: its writer's metadata, float64, no env_spec",
           "[data][minari][python]") {
-  if (!python_h5py_available()) {
-    WARN("skipped: /usr/bin/python3 with h5py and numpy is not available");
-    return;
-  }
+  if (!python_has("h5py, numpy"))
+    ILPO_SKIP(test_python() << " cannot import h5py and numpy (python3-h5py, python3-numpy)");
   TempDir tmp;
   auto make = [&](const std::string& mode) {
     const std::string dir = tmp / mode;
@@ -259,10 +257,8 @@ TEST_CASE("Minari's own layouts load: its writer's metadata, float64, no env_spe
 }
 
 TEST_CASE("datasets of all four environments pass Minari's rules", "[data][minari][python]") {
-  if (!python_h5py_available()) {
-    WARN("skipped: /usr/bin/python3 with h5py and numpy is not available");
-    return;
-  }
+  if (!python_has("h5py, numpy"))
+    ILPO_SKIP(test_python() << " cannot import h5py and numpy (python3-h5py, python3-numpy)");
   TempDir tmp;
   CollectOptions options;
   options.steps = 150;

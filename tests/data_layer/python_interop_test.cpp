@@ -11,10 +11,8 @@ using namespace ilpo::data;
 using namespace ilpo::data::testing;
 
 TEST_CASE("h5py reads our datasets as Minari's layout", "[data][python]") {
-  if (!python_h5py_available()) {
-    WARN("skipped: /usr/bin/python3 with h5py and numpy is not available");
-    return;
-  }
+  if (!python_has("h5py, numpy"))
+    ILPO_SKIP(test_python() << " cannot import h5py and numpy (python3-h5py, python3-numpy)");
   TempDir tmp;
 
   SECTION("float observations from a CartPole rollout") {
@@ -72,10 +70,8 @@ TEST_CASE("h5py reads our datasets as Minari's layout", "[data][python]") {
 }
 
 TEST_CASE("datasets written by h5py in Minari's layout load here", "[data][python]") {
-  if (!python_h5py_available()) {
-    WARN("skipped: /usr/bin/python3 with h5py and numpy is not available");
-    return;
-  }
+  if (!python_has("h5py, numpy"))
+    ILPO_SKIP(test_python() << " cannot import h5py and numpy (python3-h5py, python3-numpy)");
   TempDir tmp;
   const std::string dir = tmp / "py";
   const ScriptResult made = run_python("write_minari_dataset.py", {dir});

@@ -19,6 +19,7 @@
 #include "envs/registry.h"
 #include "ilpo/data/dataset_writer.h"
 #include "ilpo/data/demo_dataset.h"
+#include "test_environment.h"
 
 namespace ilpo::data::testing {
 
@@ -140,15 +141,6 @@ inline std::string load_error(const std::string& dir) {
 
 // ---- Python with h5py --------------------------------------------------------------------
 
-constexpr const char* kPython = "/usr/bin/python3";
-
-inline bool python_h5py_available() {
-  static const bool available =
-      ::access(kPython, X_OK) == 0 &&
-      std::system((std::string(kPython) + " -c 'import h5py, numpy' >/dev/null 2>&1").c_str()) == 0;
-  return available;
-}
-
 inline std::string script_path(const std::string& name) {
   return std::string(ILPO_TEST_DATA_DIR) + "/../data_layer/" + name;
 }
@@ -164,11 +156,11 @@ struct ScriptResult {
   std::string output;
 };
 
-/// Runs a script of tests/data_layer with /usr/bin/python3; stdout and stderr are captured.
+/// Runs a script of tests/data_layer with test_python(); stdout and stderr are captured.
 inline ScriptResult run_python(const std::string& script, const std::vector<std::string>& args) {
   const std::string log =
       (fs::temp_directory_path() / ("ilpo-py-" + std::to_string(::getpid()) + ".log")).string();
-  std::string command = std::string(kPython) + " " + shell_quote(script_path(script));
+  std::string command = test_python() + " " + shell_quote(script_path(script));
   for (const auto& a : args) command += " " + shell_quote(a);
   command += " >" + shell_quote(log) + " 2>&1";
   ScriptResult result;

@@ -158,7 +158,8 @@ TEST_CASE("crates are one-way platforms", "[envs][coinrun][physics]") {
   }
 }
 
-TEST_CASE("lava, saws and enemies end the episode; the coin pays 10", "[envs][coinrun][physics]") {
+TEST_CASE("lava, saws and enemies end the episode, and the coin pays 10",
+          "[envs][coinrun][physics]") {
   Level level = empty_level();
   SECTION("lava") {
     level.set_tile(8, 1, Tile::LavaTop);

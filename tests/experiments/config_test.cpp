@@ -227,7 +227,7 @@ TEST_CASE("docs/config.md is the generated key table", "[config][docs]") {
   CHECK(text.str() == ilpo::config::describe_schema(true));
 }
 
-TEST_CASE("bc and bco keys fill their options; only the chosen method's are validated",
+TEST_CASE("bc and bco keys fill their options, and only the chosen method's are validated",
           "[config][bc][bco]") {
   auto experiment = [](const std::string& yaml) {
     return ilpo::config::to_experiment_config(ConfigTree::load_string(yaml, "m.yaml"), "m");

@@ -4,18 +4,13 @@
 #include <fstream>
 
 #include "experiments/cli_support.h"
+#include "test_environment.h"
 
 namespace {
 
-const std::string kPython = "/usr/bin/python3";
-
-bool matplotlib_available() {
-  return std::system((kPython + " -c 'import matplotlib' >/dev/null 2>&1").c_str()) == 0;
-}
-
 CommandResult plot(const std::string& args) {
   const std::string script = std::string(ILPO_TEST_DATA_DIR) + "/../../scripts/plot_curves.py";
-  return run_shell(kPython + " " + script + " " + args);
+  return run_shell(test_python() + " " + script + " " + args);
 }
 
 std::string read_prefix(const std::filesystem::path& path, size_t bytes) {
@@ -29,10 +24,8 @@ std::string read_prefix(const std::filesystem::path& path, size_t bytes) {
 }  // namespace
 
 TEST_CASE("plot_curves.py draws a PNG from a curves CSV without a display", "[plot]") {
-  if (!matplotlib_available()) {
-    WARN("skipped: /usr/bin/python3 with matplotlib is not available (scripts/setup.sh)");
-    return;
-  }
+  if (!python_has("matplotlib"))
+    ILPO_SKIP(test_python() << " cannot import matplotlib (python3-matplotlib)");
   TempDir dir("plot");
   const auto png = dir.path / "fig.png";
   ::unsetenv("DISPLAY");
@@ -49,10 +42,8 @@ TEST_CASE("plot_curves.py draws a PNG from a curves CSV without a display", "[pl
 
 TEST_CASE("plot_curves.py rejects a file that is not a curves CSV with exit 2 and no output",
           "[plot]") {
-  if (!matplotlib_available()) {
-    WARN("skipped: /usr/bin/python3 with matplotlib is not available (scripts/setup.sh)");
-    return;
-  }
+  if (!python_has("matplotlib"))
+    ILPO_SKIP(test_python() << " cannot import matplotlib (python3-matplotlib)");
   TempDir dir("plot-bad");
   const auto png = dir.path / "fig.png";
   const auto r = plot(data_file("golden_README.md") + " --out " + png.string());

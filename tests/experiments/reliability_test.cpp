@@ -271,7 +271,7 @@ TEST_CASE("an ILPO run interrupted in step 2 resumes to the curves of an uninter
   CHECK(read_json(cut + "/run.json")["status"] == "finished");
 }
 
-TEST_CASE("a finished run is not run again; another config in the same directory is refused",
+TEST_CASE("a finished run is not run again, and another config in the same directory is refused",
           "[run][cli][reliability][resume]") {
   TempDir tmp("rerun");
   const std::string out = tmp.str() + "/out";

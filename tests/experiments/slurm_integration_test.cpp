@@ -12,6 +12,7 @@
 
 #include "experiments/cli_support.h"
 #include "experiments/sweep_support.h"
+#include "test_environment.h"
 
 namespace {
 
@@ -79,10 +80,8 @@ std::string sweep_yaml() {
 
 TEST_CASE("a sweep run as a Slurm job array merges to the same curves as a local one",
           "[slurm_cluster]") {
-  if (!slurm_installed()) {
-    WARN("skipped: needs root and Slurm (slurm-wlm, munge; scripts/setup.sh installs them)");
-    return;
-  }
+  if (!slurm_installed())
+    ILPO_SKIP("needs root and Slurm (slurm-wlm, munge; scripts/setup.sh installs them)");
   TempDir dir("slurm");
   write_text(dir.path / "s.yaml", sweep_yaml());
   const std::string config = (dir.path / "s.yaml").string();

@@ -51,23 +51,27 @@ TEST_CASE("sweep --dry-run lists cases x grid x seeds in expansion order", "[swe
   CHECK_THAT(shard_lines[1], Catch::Contains("4 runs (shard 1/3: 1)"));
 }
 
-TEST_CASE("sweep grid points vary the last key fastest; colliding ids stay unique",
+TEST_CASE("sweep grid points vary the last key fastest, and colliding ids stay unique",
           "[sweep][cli]") {
   TempDir dir("sweep-ids");
   write_text(dir.path / "g.yaml",
              "sweep:\n"
              "  seeds: [3]\n"
              "  grid: {method: [random, expert], schedule.eval_episodes: [1, 2], "
-             "name: ['a/b c']}\n");
+             "demos.cache_dir: ['a/b c']}\n");
   const auto g = run_ilpo("sweep " + dir.str() + "/g.yaml --dry-run");
   INFO(g.output);
   REQUIRE(g.status == 0);
   const auto lines = text_lines(g.output);
   REQUIRE(lines.size() == 5);
-  CHECK_THAT(lines[0], Catch::Contains("CartPole-v1__random__eval_episodes-1__name-a_b_c__s3"));
-  CHECK_THAT(lines[1], Catch::Contains("CartPole-v1__random__eval_episodes-2__name-a_b_c__s3"));
-  CHECK_THAT(lines[2], Catch::Contains("CartPole-v1__expert__eval_episodes-1__name-a_b_c__s3"));
-  CHECK_THAT(lines[3], Catch::Contains("CartPole-v1__expert__eval_episodes-2__name-a_b_c__s3"));
+  CHECK_THAT(lines[0],
+             Catch::Contains("CartPole-v1__random__eval_episodes-1__cache_dir-a_b_c__s3"));
+  CHECK_THAT(lines[1],
+             Catch::Contains("CartPole-v1__random__eval_episodes-2__cache_dir-a_b_c__s3"));
+  CHECK_THAT(lines[2],
+             Catch::Contains("CartPole-v1__expert__eval_episodes-1__cache_dir-a_b_c__s3"));
+  CHECK_THAT(lines[3],
+             Catch::Contains("CartPole-v1__expert__eval_episodes-2__cache_dir-a_b_c__s3"));
 
   // Two identical cases would share an id: each gets its group index.
   write_text(dir.path / "c.yaml",
@@ -277,8 +281,9 @@ TEST_CASE("a finished run's damaged results are refused by merge and redone by t
   }
 }
 
-TEST_CASE("SIGTERM stops a sweep's runs at a safe point and the sweep exits 143; a second exits",
-          "[sweep][cli][reliability]") {
+TEST_CASE(
+    "SIGTERM stops a sweep's runs at a safe point and the sweep exits 143, a second signal at once",
+    "[sweep][cli][reliability]") {
   TempDir dir("sweep-signal");
   const auto sweep_yaml = [&](const std::string& training) {
     return training + "\ndemos: {generate: {steps: 2000}, cache_dir: " + dir.str() +
