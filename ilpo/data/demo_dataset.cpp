@@ -35,7 +35,8 @@ class EpisodeReader {
 
   [[noreturn]] void fail(const std::string& what) const { throw InputError(file_ + ": " + what); }
 
-  bool wide_floats = false;  ///< some observations were stored as float64 (converted)
+  /// "float16" or "float64" when some observations were stored so (and converted); else "".
+  std::string converted_floats;
 
   Episode read(hid_t root, int64_t index) {
     const std::string name = "episode_" + std::to_string(index);
@@ -121,7 +122,7 @@ class EpisodeReader {
     }
     if (type.type_class != H5T_FLOAT)
       fail(what + " has type " + type.describe() + ", but metadata.json says float32");
-    if (type.size > 4) wide_floats = true;
+    if (type.size != 4) converted_floats = "float" + std::to_string(8 * type.size);
     ep.observations = h5::read_floats(ds.get());
     const size_t width = static_cast<size_t>(space_.size());
     for (size_t i = 0; i < ep.observations.size(); ++i)
@@ -203,11 +204,15 @@ DemoDataset DemoDataset::load(const std::string& dataset_dir) {
     if (steps != meta.total_steps)
       throw InputError(meta_path + ": total_steps is " + std::to_string(meta.total_steps) +
                        " but the episodes in main_data.hdf5 hold " + std::to_string(steps));
-    if (reader.wide_floats ||
+    // Whatever metadata.json says: the arrays' own type is what was converted.
+    if (!reader.converted_floats.empty() ||
         meta.stored_observation_dtype != envs::to_string(meta.env_spec.observation_space.dtype))
       spdlog::warn(
-          "{}: observations are stored as {}; converted to float32 (ilpo trains in float32)",
-          dataset_dir, reader.wide_floats ? std::string("float64") : meta.stored_observation_dtype);
+          "{}: observations are stored as {} (metadata.json says {}); converted to float32 "
+          "(ilpo trains in float32)",
+          dataset_dir,
+          reader.converted_floats.empty() ? meta.stored_observation_dtype : reader.converted_floats,
+          meta.stored_observation_dtype);
   } catch (const h5::Error& e) {
     throw InputError(h5_path + ": " + e.what());
   }

@@ -2,7 +2,10 @@
 // files that h5py writes in that layout load here.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "test_support.h"
 
@@ -112,5 +115,39 @@ TEST_CASE("datasets written by h5py in Minari's layout load here", "[data][pytho
       CHECK(ep.terminations[static_cast<size_t>(t)] == (last && e % 2 == 0 ? 1 : 0));
       CHECK(ep.truncations[static_cast<size_t>(t)] == (last && e % 2 == 1 ? 1 : 0));
     }
+  }
+}
+
+TEST_CASE("float16 and float64 arrays under float32 metadata load converted, with a warning",
+          "[data][python]") {
+  if (!python_has("h5py, numpy"))
+    ILPO_SKIP(test_python() << " cannot import h5py and numpy (python3-h5py, python3-numpy)");
+  TempDir tmp;
+  for (const std::string dtype : {"float16", "float64"}) {
+    INFO(dtype);
+    const std::string dir = tmp / dtype;
+    const std::vector<Episode> eps = write_cartpole_dataset(dir, 3);
+    const ScriptResult r = run_python("retype_observations.py", {dir, dtype});
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    const DemoDataset ds = DemoDataset::load(dir);
+    REQUIRE(ds.episodes().size() == eps.size());
+    const double tolerance = dtype == "float16" ? 1e-2 : 0.0;  // float16 keeps 11 bits
+    for (size_t e = 0; e < eps.size(); ++e)
+      for (size_t i = 0; i < eps[e].observations.size(); ++i)
+        CHECK(std::abs(ds.episodes()[e].observations[i] - eps[e].observations[i]) <=
+              tolerance * (1.0 + std::abs(eps[e].observations[i])));
+    // The same load through the command line says what it converted.
+    if (!std::filesystem::exists(ILPO_BINARY)) ILPO_SKIP(ILPO_BINARY " is not built");
+    const std::string log = (tmp / (dtype + ".log"));
+    const std::string command =
+        std::string(ILPO_BINARY) + " run --set method=bc --set demos.path=" + dir +
+        " --set schedule.interactions=0 --out " + (tmp / (dtype + "_out")) + " >" + log + " 2>&1";
+    CHECK(std::system(command.c_str()) == 0);
+    std::ifstream in(log);
+    std::stringstream text;
+    text << in.rdbuf();
+    CHECK_THAT(text.str(), Catch::Contains("observations are stored as " + dtype +
+                                           " (metadata.json says float32); converted to float32"));
   }
 }
