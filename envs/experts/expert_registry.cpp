@@ -1,4 +1,4 @@
-#include <functional>
+#include <stdexcept>
 
 #include "envs/experts/coinrun_planner.h"
 #include "envs/experts/expert.h"
@@ -8,43 +8,56 @@
 namespace ilpo::envs {
 
 namespace {
-struct ExpertEntry {
-  std::string env;
-  std::string expert;
-  std::function<std::unique_ptr<Expert>()> make;
-};
-
 template <class T>
-std::function<std::unique_ptr<Expert>()> factory() {
-  return [] { return std::make_unique<T>(); };
-}
-
-const std::vector<ExpertEntry>& expert_table() {
-  static const std::vector<ExpertEntry> table = {
-      {"CartPole-v0", "scripted", factory<CartPoleExpert>()},
-      {"CartPole-v1", "scripted", factory<CartPoleExpert>()},
-      {"Acrobot-v1", "scripted", factory<AcrobotExpert>()},
-      {"MountainCar-v0", "scripted", factory<MountainCarExpert>()},
-      {"CoinRun", "planner", factory<CoinRunPlanner>()},
-  };
-  return table;
+std::function<std::unique_ptr<Expert>(const EnvSpec&)> factory() {
+  return [](const EnvSpec&) { return std::make_unique<T>(); };
 }
 }  // namespace
 
-std::vector<std::string> expert_names(const std::string& env_name) {
+void ExpertRegistry::add(ExpertRegistration registration) {
+  for (const auto& existing : registrations_)
+    if (existing.env == registration.env && existing.name == registration.name)
+      throw std::logic_error("expert '" + registration.name + "' for " + registration.env +
+                             " registered twice");
+  registrations_.push_back(std::move(registration));
+}
+
+std::vector<std::string> ExpertRegistry::names(const std::string& env_name) const {
   std::vector<std::string> names;
-  for (const auto& e : expert_table())
-    if (e.env == env_name) names.push_back(e.expert);
+  for (const auto& r : registrations_)
+    if (r.env == env_name) names.push_back(r.name);
   return names;
 }
 
-std::unique_ptr<Expert> make_expert(const std::string& expert_name, const EnvSpec& spec) {
-  for (const auto& e : expert_table())
-    if (e.env == spec.name && e.expert == expert_name) return e.make();
+std::unique_ptr<Expert> ExpertRegistry::make(const std::string& expert_name,
+                                             const EnvSpec& spec) const {
+  for (const auto& r : registrations_)
+    if (r.env == spec.name && r.name == expert_name) return r.factory(spec);
   std::string list;
-  for (const auto& n : expert_names(spec.name)) list += (list.empty() ? "" : ", ") + n;
+  for (const auto& n : names(spec.name)) list += (list.empty() ? "" : ", ") + n;
   throw InputError("unknown expert '" + expert_name + "' for " + spec.name +
                    "; available: " + (list.empty() ? "none" : list));
+}
+
+void register_builtin_experts(ExpertRegistry& registry) {
+  const char* scripted = "a hand-written controller of the observation";
+  registry.add({"CartPole-v0", "scripted", scripted, factory<CartPoleExpert>()});
+  registry.add({"CartPole-v1", "scripted", scripted, factory<CartPoleExpert>()});
+  registry.add({"Acrobot-v1", "scripted", scripted, factory<AcrobotExpert>()});
+  registry.add({"MountainCar-v0", "scripted", scripted, factory<MountainCarExpert>()});
+  registry.add({"CoinRun", "planner", "a search over cloned game states to the coin",
+                factory<CoinRunPlanner>()});
+}
+
+ExpertRegistry& expert_registry() {
+  // Built on first use (not a static initialiser, which the linker may drop from a static
+  // library) and never destroyed, so that it outlives every other static.
+  static ExpertRegistry* registry = [] {
+    auto* created = new ExpertRegistry();
+    register_builtin_experts(*created);
+    return created;
+  }();
+  return *registry;
 }
 
 }  // namespace ilpo::envs

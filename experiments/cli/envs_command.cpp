@@ -1,6 +1,7 @@
-// `ilpo envs list` and `ilpo envs verify`.
+// `ilpo envs list` (environments, their parameters and experts) and `ilpo envs verify`.
 #include <cstdio>
 
+#include "envs/experts/expert.h"
 #include "envs/golden_replay.h"
 #include "envs/registry.h"
 #include "experiments/cli/commands.h"
@@ -16,6 +17,9 @@ void list_envs() {
     for (const auto& p : r.params)
       std::printf("    --env-param %s=%s  %s\n", p.name.c_str(), p.default_value.c_str(),
                   p.help.c_str());
+    for (const auto& e : envs::expert_registry().registrations())
+      if (e.env == r.name)
+        std::printf("    expert %s  %s\n", e.name.c_str(), e.description.c_str());
   }
 }
 

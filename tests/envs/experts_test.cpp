@@ -40,3 +40,26 @@ TEST_CASE("unknown experts are rejected with the list of valid ones", "[envs][ex
   auto env = make_env("CartPole-v1");
   CHECK_THROWS_WITH(make_expert("planner", env->spec()), Catch::Contains("scripted"));
 }
+
+TEST_CASE("an expert registered by the user is made by name, and a duplicate is refused",
+          "[envs][experts]") {
+  // A user's expert for a built-in environment: always push left.
+  struct AlwaysLeft : Expert {
+    std::string name() const override { return "always-left"; }
+    int act(const Env&, const Observation&) override { return 0; }
+  };
+  ExpertRegistry registry;
+  register_builtin_experts(registry);
+  registry.add({"CartPole-v1", "always-left", "pushes left",
+                [](const EnvSpec&) { return std::make_unique<AlwaysLeft>(); }});
+  const auto env = make_env("CartPole-v1");
+  CHECK(registry.names("CartPole-v1") == std::vector<std::string>{"scripted", "always-left"});
+  CHECK(registry.make("always-left", env->spec())->name() == "always-left");
+  CHECK(registry.make("scripted", env->spec())->name() ==
+        make_expert("scripted", env->spec())->name());
+  CHECK_THROWS_AS(registry.add({"CartPole-v1", "always-left", "again", nullptr}), std::logic_error);
+  CHECK_THROWS_WITH(registry.make("always-right", env->spec()),
+                    Catch::Contains("available: scripted, always-left"));
+  // The process-wide registry holds only the built-in ones until a user adds more.
+  CHECK(expert_names("CartPole-v1") == std::vector<std::string>{"scripted"});
+}
