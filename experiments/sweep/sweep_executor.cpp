@@ -140,7 +140,8 @@ class Executor {
     std::printf("; %zu finished before, %zu to run with --jobs %d; results in %s\n",
                 outcome_.already_finished, pending.size(), options_.jobs, out_.c_str());
     std::fflush(stdout);
-    merge_results(sweep_, out_.string());  // consistent even if the last sweep died mid-way
+    // Consistent even if the last sweep died mid-way; the finished runs were checked above.
+    merge_results(sweep_, out_.string(), /*verify=*/false);
 
     std::map<size_t, std::string> step1_of_group;
     std::deque<Job> prep;
@@ -200,7 +201,7 @@ class Executor {
   /// After SIGINT / SIGTERM: the merged CSVs hold every run finished so far, then Interrupted.
   void stop_if_interrupted() {
     if (!interrupting_) return;
-    merge_results(sweep_, out_.string());
+    merge_results(sweep_, out_.string(), /*verify=*/false);
     throw runner::Interrupted(interrupting_);
   }
 
@@ -348,7 +349,7 @@ class Executor {
     if (r.job.is_run) {
       session_seconds_ += record.seconds;
       ++session_runs_;
-      merge_results(sweep_, out_.string());
+      merge_results(sweep_, out_.string(), /*verify=*/false);
     } else if (!record.ok()) {
       failed_prep_[r.job.index] = "step 1 (" + r.job.dir.string() + ") failed: " + record.error;
     }

@@ -110,7 +110,7 @@ std::string csv_field(const std::string& text) {
   return quoted + "\"";
 }
 
-MergeResult merge_results(const Sweep& sweep, const std::string& out_dir) {
+MergeResult merge_results(const Sweep& sweep, const std::string& out_dir, bool verify) {
   const data::FileLock lock = data::FileLock::acquire((fs::path(out_dir) / "merge.lock").string());
   Table curves, summaries;
   MergeResult result;
@@ -118,7 +118,7 @@ MergeResult merge_results(const Sweep& sweep, const std::string& out_dir) {
     const fs::path run_dir = fs::path(out_dir) / "runs" / run.id;
     const auto record = read_record(run_dir.string());
     if (!record || !record->ok()) continue;
-    if (const std::string damage = damaged_results(run_dir.string()); !damage.empty())
+    if (const std::string damage = verify ? damaged_results(run_dir.string()) : ""; !damage.empty())
       throw InputError("run " + run.id + " finished, but its results are damaged: " + damage +
                        "; `ilpo sweep` on this directory runs it again");
     curves.append_file(run, run_dir / "curves.csv");

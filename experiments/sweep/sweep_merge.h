@@ -17,9 +17,11 @@ struct MergeResult {
   size_t curve_rows = 0;
 };
 
-/// Throws ilpo::InputError naming the run and the file when a finished run's results are
-/// damaged (see damaged_results); `ilpo sweep` itself redoes such runs before it merges.
-MergeResult merge_results(const Sweep& sweep, const std::string& out_dir);
+/// With `verify`, throws ilpo::InputError naming the run and the file when a finished run's
+/// results are damaged (see damaged_results). `ilpo sweep` checks every finished run once when it
+/// starts (and redoes damaged ones), so its merges after each run pass false: re-reading every
+/// run's config and CSVs after each of N runs would cost O(N^2) file parses.
+MergeResult merge_results(const Sweep& sweep, const std::string& out_dir, bool verify = true);
 
 /// "" when the finished run in `run_dir` has whole results: curves.csv and summary.csv present,
 /// every row complete and numeric, and the summary what the curves give
