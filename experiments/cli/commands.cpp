@@ -18,6 +18,7 @@ int exit_status() {
 void add_all_commands(CLI::App& app) {
   add_version_flag(app);
   add_envs_command(app);
+  add_methods_command(app);
   add_render_command(app);
   add_collect_command(app);
   add_run_command(app);

@@ -12,6 +12,7 @@ void add_all_commands(CLI::App& app);  // every subcommand and --version
 void add_version_flag(CLI::App& app);
 
 void add_envs_command(CLI::App& app);
+void add_methods_command(CLI::App& app);
 void add_render_command(CLI::App& app);  // `envs render`; after add_envs_command
 void add_bench_command(CLI::App& app);
 void add_run_command(CLI::App& app);

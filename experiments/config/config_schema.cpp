@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <sstream>
 
+#include "ilpo/methods/method_registry.h"
+
 namespace ilpo::config {
 
 const char* to_string(KeyType type) {
@@ -27,18 +29,37 @@ const char* to_string(KeyType type) {
   return "?";
 }
 
-const std::vector<ConfigKey>& config_schema() {
+namespace {
+
+KeyType key_type(methods::OptionType type) {
+  switch (type) {
+    case methods::OptionType::Int:
+      return KeyType::Int;
+    case methods::OptionType::Double:
+      return KeyType::Double;
+    case methods::OptionType::Bool:
+      return KeyType::Bool;
+    case methods::OptionType::String:
+      return KeyType::String;
+    case methods::OptionType::Choice:
+      return KeyType::Choice;
+  }
+  return KeyType::String;
+}
+
+/// The keys every run has, whatever its method; each method's section follows them.
+std::vector<ConfigKey> general_keys(const methods::MethodRegistry& methods) {
   using T = KeyType;
-  static const std::vector<ConfigKey> schema = {
+  return {
       {"name", T::Name, "\"\"",
        "run name, one folder name of [A-Za-z0-9._+-]; empty: the config file's name"},
       {"method",
        T::Choice,
        "ilpo",
-       "the method to run",
+       "the method to run (ilpo methods list)",
        {},
        {},
-       {"ilpo", "bc", "bco", "random", "expert"}},
+       methods.names()},
       {"seeds", T::Seeds, "[0]", "seeds to run: a list, or a count N meaning 0..N-1"},
       {"device",
        T::Choice,
@@ -58,6 +79,15 @@ const std::vector<ConfigKey>& config_schema() {
        {},
        {},
        {"auto", "true", "false"}},
+
+      {"net",
+       T::Choice,
+       "mlp",
+       "network family of every method (conv: the paper's image networks)",
+       {},
+       {},
+       {"mlp", "conv"}},
+      {"ilpo.net", T::Choice, "mlp", "the older name of `net`", {}, {}, {"mlp", "conv"}, "net"},
 
       {"env.name", T::String, "CartPole-v1", "registered environment (ilpo envs list)"},
       {"env.params", T::StringMap, "{}", "environment parameters, e.g. {max_episode_steps: 200}"},
@@ -88,99 +118,29 @@ const std::vector<ConfigKey>& config_schema() {
        "end the online-phase episode at every evaluation, for every method (the authors' code "
        "evaluates in the training env and resets it after)"},
 
-      {"ilpo.latent_actions", T::Int, "0",
-       "|Z|, the number of latent actions; 0: the env's action count", 0, 1024},
-      {"ilpo.net",
-       T::Choice,
-       "mlp",
-       "network family (conv: the paper's image networks)",
-       {},
-       {},
-       {"mlp", "conv"}},
-      {"ilpo.skip_connections", T::Bool, "true",
-       "conv: U-Net skips from E_p's levels into G (off: the appendix's plain bottleneck)"},
-      {"ilpo.state_action_layer", T::Bool, "false",
-       "mlp G: a linear FC after concatenating z's embedding and E_p(s), as in the authors' code "
-       "(trains through autograd)"},
-      {"ilpo.init",
-       T::Choice,
-       "default",
-       "initial weights of every ILPO network: default (LibTorch's) or authors (the authors' code: "
-       "Glorot-uniform FC weights, N(0, 0.02) conv filters, zero biases)",
-       {},
-       {},
-       {"default", "authors"}},
-      {"ilpo.epochs", T::Int, "5",
-       "epochs of step 1 over the demonstrations (paper: 1000; its code: 100)", 1, 100000},
-      {"ilpo.batch_size", T::Int, "32", "step-1 minibatch size", 1, 1e6},
-      {"ilpo.lr", T::Double, "2e-4", "step-1 Adam learning rate", 0, 1},
-      {"ilpo.beta1", T::Double, "0.5", "step-1 Adam beta1", 0, 0.999999},
-      {"ilpo.normalize", T::Bool, "false",
-       "standardise states and deltas by the dataset's statistics in step 1"},
-      {"ilpo.step1_restarts", T::Int, "1",
-       "train step 1 this many times from different initial weights and keep the model with the "
-       "lowest validation L_min + L_exp (catches a latent policy collapsed onto one latent)",
-       1, 100},
-      {"ilpo.step1_checkpoint", T::String, "\"\"",
-       "reuse this step-1 checkpoint instead of training step 1"},
-      {"ilpo.share_step1", T::Bool, "false",
-       "train step 1 once (first seed) and reuse it for every seed's step 2"},
-      {"ilpo.remap_batch_size", T::Int, "32",
-       "step-2 minibatch size (updates start once the buffer holds one)", 1, 1e6},
-      {"ilpo.remap_lr", T::Double, "2e-3", "step-2 Adam learning rate", 0, 1},
-      {"ilpo.epsilon", T::Double, "0.2", "probability of a random action while learning online", 0,
-       1},
-      {"ilpo.remap_importance_weights", T::Bool, "false",
-       "step 2: weight each remap row by 1 / P(its action under the epsilon-greedy policy), so the "
-       "remap learns which action yields a latent, not which one the greedy policy repeats"},
-      {"ilpo.outcome_memory", T::Bool, "false",
-       "step 2: remember how well each tried action's outcome fitted the latent policy at the "
-       "states visited, take a known action that fitted as well as a typical demonstration, "
-       "else try an untried one (the remap decides elsewhere)"},
-      {"ilpo.remap_fitting_rows", T::Bool, "false",
-       "step 2 with ilpo.outcome_memory: the remap learns only from transitions whose outcome "
-       "fitted the latent policy as well as a typical demonstration"},
-      {"ilpo.reset_on_misfit", T::Bool, "false",
-       "step 2 with ilpo.outcome_memory: end the training episode after a transition that did not "
-       "fit the latent policy at a state with actions still untried (resets are free)"},
-      {"ilpo.act",
-       T::Choice,
-       "argmax_latent",
-       "greedy action: argmax_latent (the remap's best action for the likeliest latent) or "
-       "marginal (the best action of sum_z pi(z|s) remap(a|z,s))",
-       {},
-       {},
-       {"argmax_latent", "marginal"}},
-      {"ilpo.label_distance",
-       T::Choice,
-       "auto",
-       "closest-latent labelling: distance in state or E_p space (auto: E_p for images)",
-       {},
-       {},
-       {"auto", "state", "embedding"}},
-
-      {"bc.epochs", T::Int, "10",
-       "BC: passes over the demonstrations' (s, a) pairs (networks: ilpo.net)", 0, 100000},
-      {"bc.batch_size", T::Int, "32", "BC: minibatch size", 1, 1e6},
-      {"bc.lr", T::Double, "2e-4", "BC: Adam learning rate (beta1 0.5, as ILPO's step 1)", 0, 1},
-      {"bc.normalize", T::Bool, "true",
-       "BC: standardise states by the demonstrations' mean and std"},
-
-      {"bco.pre_interactions", T::Int, "50",
-       "BCO: random-action interactions before the first training (paper: |I_pre|)", 1, 1e9},
-      {"bco.steps_per_iteration", T::Int, "50",
-       "BCO: policy interactions between retrainings, alpha*|I_pre| (paper's code: 50)", 1, 1e9},
-      {"bco.inverse_updates", T::Int, "500",
-       "BCO: inverse-model Adam steps per retraining (paper's code: 10000)", 0, 1e9},
-      {"bco.policy_updates", T::Int, "500",
-       "BCO: policy Adam steps per retraining (paper's code: 10000)", 0, 1e9},
-      {"bco.batch_size", T::Int, "32", "BCO: minibatch size of both networks", 1, 1e6},
-      {"bco.lr", T::Double, "1e-3", "BCO: Adam learning rate of both networks", 0, 1},
-      {"bco.epsilon", T::Double, "0.2",
-       "BCO: probability of a random action after the random phase", 0, 1},
-      {"bco.normalize", T::Bool, "true",
-       "BCO: standardise states by the demonstrations' state mean and std"},
   };
+}
+
+std::vector<ConfigKey> build_schema(const methods::MethodRegistry& methods) {
+  std::vector<ConfigKey> schema = general_keys(methods);
+  for (const auto& method : methods.registrations())
+    for (const auto& option : method.options)
+      schema.push_back({method.name + "." + option.key, key_type(option.type), option.default_yaml,
+                        option.doc, option.min, option.max, option.choices});
+  return schema;
+}
+
+}  // namespace
+
+const std::vector<ConfigKey>& config_schema() {
+  // Built from the method registry, again whenever a method has been registered since.
+  static std::vector<ConfigKey> schema;
+  static size_t built_for = static_cast<size_t>(-1);
+  const methods::MethodRegistry& methods = methods::method_registry();
+  if (built_for != methods.generation()) {
+    schema = build_schema(methods);
+    built_for = methods.generation();
+  }
   return schema;
 }
 
@@ -264,12 +224,19 @@ std::string describe_schema(bool markdown) {
   if (markdown) {
     out << "# Experiment config keys\n\n"
         << "Generated by `ilpo config describe --markdown` from the table the validator uses\n"
-        << "(experiments/config/config_schema.cpp); a test fails when this file is out of date.\n"
+        << "(the general keys in experiments/config/config_schema.cpp, then each method's\n"
+        << "section from its registration, whose defaults are its option struct's); a test\n"
+        << "fails when this file is out of date.\n"
         << "Keys are nested YAML maps (`ilpo: {epochs: 5}`) or dotted on the command line\n"
         << "(`--set ilpo.epochs=5`). A file may start from another with `base: FILE` (relative\n"
         << "to it): its keys override the base's, `env.params` entries merge one by one, and\n"
         << "the base's `name` is not inherited.\n\n"
-        << "| key | type | default | allowed | meaning |\n| --- | --- | --- | --- | --- |\n";
+        << "The methods (`method:`), each with its own section of keys below:\n\n"
+        << "| method | learns from | description |\n| --- | --- | --- |\n";
+    for (const auto& m : methods::method_registry().registrations())
+      out << "| `" << m.name << "` | " << methods::to_string(m.demonstrations) << " | "
+          << m.description << " |\n";
+    out << "\n| key | type | default | allowed | meaning |\n| --- | --- | --- | --- | --- |\n";
     // A choice list's separators would end the table cell: Markdown wants them escaped.
     const auto cell = [](std::string text) {
       for (size_t at = text.find('|'); at != std::string::npos; at = text.find('|', at + 2))

@@ -1,7 +1,9 @@
 #pragma once
 /// The table of every experiment config key: its type, default, allowed values and meaning.
 /// The validator, `ilpo config describe` and docs/config.md are all generated from this one
-/// table, so documentation and checking cannot drift apart.
+/// table, so documentation and checking cannot drift apart. The general keys are written here;
+/// each method's section comes from its registration (ilpo/methods/method_registry.h), whose
+/// defaults are its option struct's.
 
 #include <optional>
 #include <string>
@@ -30,8 +32,11 @@ struct ConfigKey {
   std::optional<double> min = std::nullopt;
   std::optional<double> max = std::nullopt;
   std::vector<std::string> choices = {};
+  /// Non-empty: an older name of that key, accepted in configs and `--set` and stored as it.
+  std::string alias_of = {};
 };
 
+/// The general keys, then every registered method's section in registration order.
 const std::vector<ConfigKey>& config_schema();
 /// nullptr when `path` is not a key.
 const ConfigKey* find_key(const std::string& path);

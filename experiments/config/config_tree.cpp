@@ -99,7 +99,8 @@ bool try_as(const YAML::Node& node, T& out) {
 }  // namespace
 
 ConfigTree::ConfigTree() : source_("<defaults>") {
-  for (const auto& key : config_schema()) values_[key.path] = YAML::Load(key.default_yaml);
+  for (const auto& key : config_schema())
+    if (key.alias_of.empty()) values_[key.path] = YAML::Load(key.default_yaml);
 }
 
 ConfigTree ConfigTree::load_file(const std::string& path, SweepBlock sweep) {
@@ -197,6 +198,23 @@ void ConfigTree::walk(const YAML::Node& node, const std::string& prefix) {
 
 void ConfigTree::set(const std::string& key, const YAML::Node& node, const std::string& at) {
   const ConfigKey& k = *find_key(key);
+  // An older name is checked as itself (so the message names the key the file wrote) and
+  // stored under the key it stands for.
+  if (!k.alias_of.empty()) {
+    set_checked(k, key, node, at);
+    values_.erase(k.alias_of);
+    values_.emplace(k.alias_of, YAML::Clone(node));
+    return;
+  }
+  set_checked(k, key, node, at);
+  // Replace the handle rather than assign through it: yaml-cpp's operator= writes into the node
+  // the handle refers to, which a copied ConfigTree shares with its original.
+  values_.erase(key);
+  values_.emplace(key, YAML::Clone(node));
+}
+
+void ConfigTree::set_checked(const ConfigKey& k, const std::string& key, const YAML::Node& node,
+                             const std::string& at) const {
   const std::string head = at + ": key '" + key + "': ";
   auto check_range = [&](double v) {
     if (!std::isfinite(v))
@@ -275,10 +293,6 @@ void ConfigTree::set(const std::string& key, const YAML::Node& node, const std::
                            scalar_text(item.second));
       break;
   }
-  // Replace the handle rather than assign through it: yaml-cpp's operator= writes into the node
-  // the handle refers to, which a copied ConfigTree shares with its original.
-  values_.erase(key);
-  values_.emplace(key, YAML::Clone(node));
 }
 
 void ConfigTree::apply_override(const std::string& assignment) {

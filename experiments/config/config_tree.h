@@ -63,6 +63,9 @@ class ConfigTree {
   static ConfigTree load_base(const YAML::Node& root, const std::string& source,
                               std::vector<std::string> includers);
   void set(const std::string& key, const YAML::Node& value, const std::string& where);
+  /// Throws InputError unless `value` fits `k` (whose name in the file is `key`).
+  void set_checked(const ConfigKey& k, const std::string& key, const YAML::Node& value,
+                   const std::string& where) const;
   void walk(const YAML::Node& node, const std::string& prefix);
   const YAML::Node& value(const std::string& key) const;
 

@@ -2,15 +2,14 @@
 /// The typed form of an experiment config: what the runner needs, in plain structs. Built from a
 /// validated ConfigTree; nothing below experiments/ ever sees YAML.
 
+#include <any>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "envs/env_params.h"
 #include "experiments/config/config_tree.h"
-#include "ilpo/methods/bc/bc_options.h"
-#include "ilpo/methods/bco/bco_options.h"
-#include "ilpo/methods/ilpo/ilpo_options.h"
+#include "ilpo/methods/method_registry.h"
 
 namespace ilpo::config {
 
@@ -49,13 +48,29 @@ struct ExperimentConfig {
   EnvConfig env;
   DemoConfig demos;
   ScheduleConfig schedule;
-  methods::IlpoOptions ilpo;  ///< seed is filled per run
-  bool share_step1 = false;
-  /// ILPO step 1 of several seeds as one batched network: "true", "false", or "auto" (only when
-  /// `device` resolves to something other than the CPU).
+  /// Several seeds' offline phases trained as one batched network, for methods that can
+  /// (MethodRegistration::train_offline_jointly): "true", "false", or "auto" (only when `device`
+  /// resolves to something other than the CPU).
   std::string ensemble = "auto";
-  methods::BcOptions bc;    ///< seed is filled per run
-  methods::BcoOptions bco;  ///< seed is filled per run
+  methods::CommonSettings common;  ///< net, threads, device
+
+  /// The method's registration (the registry keeps it in place) and its option struct, read
+  /// from its section; the seed is filled per run by its factory.
+  const methods::MethodRegistration* registration = nullptr;
+  std::any method_options;
+  /// From the keys the registration names: a saved offline phase to load instead of training
+  /// (empty: none), and whether the first seed's offline phase serves every seed.
+  std::string offline_checkpoint;
+  bool share_offline = false;
+
+  /// The method's options as their struct (std::bad_any_cast for another method's type).
+  template <class Options>
+  const Options& options() const {
+    return methods::options_as<Options>(method_options);
+  }
+  bool uses_demonstrations() const {
+    return registration->demonstrations != methods::DemonstrationUse::None;
+  }
 };
 
 /// Converts a validated tree; `default_name` is used when the config's name is empty. Checks

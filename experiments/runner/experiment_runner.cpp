@@ -19,18 +19,16 @@
 #include "envs/random.h"
 #include "envs/registry.h"
 #include "experiments/runner/interrupt.h"
+#include "experiments/runner/joint_offline_stage.h"
 #include "experiments/runner/method_factory.h"
 #include "experiments/runner/progress_line.h"
 #include "experiments/runner/run_demonstrations.h"
 #include "experiments/runner/run_record.h"
-#include "experiments/runner/step1_ensemble_stage.h"
-#include "ilpo/checkpoint/ilpo_checkpoint.h"
 #include "ilpo/common/allocation_policy.h"
 #include "ilpo/data/atomic_file.h"
 #include "ilpo/data/file_lock.h"
 #include "ilpo/eval/greedy_eval.h"
 #include "ilpo/methods/divergence.h"
-#include "ilpo/methods/ilpo/ilpo_method.h"
 #include "ilpo/methods/reference_methods.h"
 #include "ilpo/seed_streams.h"
 
@@ -72,9 +70,17 @@ double reference_return(methods::Method& method, const envs::VectorEnv::Factory&
   return eval::evaluate_greedy(method, make, {kReferenceEpisodes, seed, 1}).mean;
 }
 
+/// The file a method saves its offline phase in, in each seed's folder; empty when it saves none.
+std::string offline_file(const config::ExperimentConfig& config, const std::string& out_dir,
+                         uint64_t seed) {
+  const std::string& name = config.registration->offline_checkpoint_file;
+  return name.empty() ? "" : (fs::path(seed_dir(out_dir, seed)) / name).string();
+}
+
 /// What a seed's run needs from the experiment around it.
 struct SeedHooks {
-  std::string step1_checkpoint;         ///< resume: load instead of training step 1
+  std::string resumed_offline;          ///< resume: this seed's own saved offline phase, to load
+  std::string shared_offline;           ///< another run's or seed's offline phase, to load
   std::function<void()> offline_saved;  ///< after the offline checkpoint is on disk
   std::function<void(const std::vector<CurveRow>&)> rows_changed;  ///< flush curves.csv
 };
@@ -89,21 +95,22 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
   std::error_code ec;
   fs::create_directories(run_dir, ec);
   if (ec) throw InputError(run_dir + ": cannot create: " + ec.message());
-  config::ExperimentConfig config = base_config;
-  if (!hooks.step1_checkpoint.empty()) config.ilpo.step1_checkpoint = hooks.step1_checkpoint;
+  const config::ExperimentConfig& config = base_config;
   auto train_env = make();
-  auto method = make_method(config, train_env->spec(), demos, seed, run_dir);
-  if (auto* ilpo = dynamic_cast<methods::IlpoMethod*>(method.get()))
-    // Throwing out of step 1 is safe: the half-trained method is discarded with its seed.
-    ilpo->set_epoch_callback([](const methods::Step1EpochStats&) { throw_if_interrupted(); });
+  auto method = make_method(config, train_env->spec(), demos, seed);
+  // Throwing out of the offline phase is safe: the half-trained method is discarded with its
+  // seed.
+  method->set_offline_progress([] { throw_if_interrupted(); });
+  const std::string& load =
+      hooks.resumed_offline.empty() ? hooks.shared_offline : hooks.resumed_offline;
+  if (!load.empty()) method->load_offline_from(load);
   throw_if_interrupted();
   method->train_offline();
   throw_if_interrupted();
-  if (hooks.step1_checkpoint.empty()) {
-    // Saved now, so that an interrupted step 2 resumes without training step 1 again. Only
-    // step 1: a step-2 file with an untrained remap would look like a usable policy.
-    if (auto* ilpo = dynamic_cast<methods::IlpoMethod*>(method.get()))
-      ilpo->save_step1((fs::path(run_dir) / methods::IlpoMethod::kStep1CheckpointFile).string());
+  const std::string saved = offline_file(config, out_dir, seed);
+  if (hooks.resumed_offline.empty() && !saved.empty()) {
+    // Saved now, so that an interrupted online phase resumes without the offline one again.
+    method->save_offline(saved);
     hooks.offline_saved();
   }
 
@@ -201,10 +208,11 @@ void check_writable_directory(const std::string& dir) {
 
 /// What an earlier run into the same directory left that this one may reuse.
 struct ResumeState {
-  std::vector<uint64_t> trusted_step1;  ///< seeds whose ilpo_step1.pt the earlier run wrote
-  std::vector<uint64_t> finished;       ///< seeds whose rows below are final
-  std::vector<CurveRow> rows;           ///< of the finished seeds only
-  std::vector<RunSummary> summaries;    ///< of the finished seeds only
+  /// Seeds whose saved offline phase (ILPO: ilpo_step1.pt) the earlier run wrote, and it reads.
+  std::vector<uint64_t> trusted_step1;
+  std::vector<uint64_t> finished;     ///< seeds whose rows below are final
+  std::vector<CurveRow> rows;         ///< of the finished seeds only
+  std::vector<RunSummary> summaries;  ///< of the finished seeds only
 };
 
 /// The files a run writes in its results directory (and nothing else a sweep keeps there).
@@ -236,16 +244,15 @@ ResumeState find_resumable(const std::string& out_dir, const config::ExperimentC
     return state;
   }
   for (uint64_t seed : old->step1_saved_seeds) {
-    const std::string step1 =
-        (fs::path(seed_dir(out_dir, seed)) / methods::IlpoMethod::kStep1CheckpointFile).string();
-    if (!fs::is_regular_file(step1)) continue;
+    const std::string saved = offline_file(config, out_dir, seed);
+    if (saved.empty() || !fs::is_regular_file(saved)) continue;
     // Read once here: a damaged file would otherwise stop this and every later re-run.
     try {
-      checkpoint::load_step1(step1);
+      if (config.registration->check_saved_offline) config.registration->check_saved_offline(saved);
       state.trusted_step1.push_back(seed);
     } catch (const InputError& e) {
       spdlog::warn(
-          "seed {}: the step 1 saved by an earlier run cannot be used ({}); training it "
+          "seed {}: the offline phase saved by an earlier run cannot be used ({}); training it "
           "again",
           seed, e.what());
     }
@@ -291,11 +298,13 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
   const envs::EnvSpec spec = make()->spec();
   // Read here rather than when the seed's step 1 starts, so that a missing or damaged file is
   // refused before any result is written.
-  if (config.method == "ilpo" && !config.ilpo.step1_checkpoint.empty()) {
+  const methods::MethodRegistration& registration = *config.registration;
+  if (!config.offline_checkpoint.empty() && registration.check_saved_offline) {
     try {
-      checkpoint::load_step1(config.ilpo.step1_checkpoint);
+      registration.check_saved_offline(config.offline_checkpoint);
     } catch (const InputError& e) {
-      throw InputError(std::string("ilpo.step1_checkpoint: ") + e.what());
+      throw InputError(registration.name + "." + registration.offline_checkpoint_key + ": " +
+                       e.what());
     }
   }
 
@@ -321,7 +330,7 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
   // NaN until known: an env without an expert has no expert return to compare with.
   double expert_return = std::numeric_limits<double>::quiet_NaN();
   bool expert_return_known = false;
-  if (method_uses_demonstrations(config.method)) {
+  if (config.uses_demonstrations()) {
     demos = load_run_demonstrations(config, spec);
     if (demos.expert_clean_return) {
       expert_return = *demos.expert_clean_return;
@@ -331,12 +340,15 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
     record.dataset_path = demos.dataset_dir;
     record.dataset_checksum = dataset_checksum(demos.dataset_dir);
     const int64_t training = demos.split.train.size();
-    if (config.method == "ilpo" && !demos.streamed && training < config.ilpo.step1_batch_size)
-      throw InputError((context.source_config_path.empty() ? "the built-in config"
-                                                           : context.source_config_path) +
-                       ": ilpo.batch_size: " + std::to_string(config.ilpo.step1_batch_size) +
-                       " is more than the " + std::to_string(training) +
-                       " training transitions of " + demos.dataset_dir);
+    if (registration.check_training_set) {
+      try {
+        registration.check_training_set(config.method_options, training, demos.streamed);
+      } catch (const InputError& e) {
+        throw InputError((context.source_config_path.empty() ? "the built-in config"
+                                                             : context.source_config_path) +
+                         ": " + e.what() + " of " + demos.dataset_dir);
+      }
+    }
     if (demos.streamed)
       spdlog::info(
           "demonstrations {} ({}): training episodes streamed, {} validation transitions "
@@ -394,14 +406,15 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
     result.expert_return = expert_return;
     throw_if_interrupted();
 
-    // ILPO's step 1 of every seed still to train, at once; the seeds below then load it.
+    // The offline phase of every seed still to train, at once (ILPO's step-1 ensemble); the
+    // seeds below then load it.
     std::vector<uint64_t> have_step1 = resume.finished;
     have_step1.insert(have_step1.end(), resume.trusted_step1.begin(), resume.trusted_step1.end());
-    const std::vector<uint64_t> ensemble_seeds = step1_ensemble_seeds(config, spec, have_step1);
+    const std::vector<uint64_t> ensemble_seeds = joint_offline_seeds(config, spec, have_step1);
     std::map<uint64_t, std::string> ensemble_diverged;
     if (!ensemble_seeds.empty()) {
-      stage = "the step-1 ensemble of " + std::to_string(ensemble_seeds.size()) + " seeds";
-      ensemble_diverged = train_step1_ensemble_stage(
+      stage = "the offline ensemble of " + std::to_string(ensemble_seeds.size()) + " seeds";
+      ensemble_diverged = train_joint_offline_stage(
           config, spec, demos.split, ensemble_seeds,
           [&](uint64_t seed) { return seed_dir(out_dir, seed); },
           [&](uint64_t seed) {
@@ -425,18 +438,19 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
         continue;
       }
       if (const auto it = ensemble_diverged.find(seed); it != ensemble_diverged.end())
-        throw methods::DivergenceError("step 1 (ensemble): " + it->second);
+        throw methods::DivergenceError("offline phase (ensemble): " + it->second);
       SeedHooks hooks;
-      if (config.method == "ilpo" && contains(resume.trusted_step1, seed)) {
-        hooks.step1_checkpoint =
-            (fs::path(seed_dir(out_dir, seed)) / methods::IlpoMethod::kStep1CheckpointFile)
-                .string();
+      if (contains(resume.trusted_step1, seed)) {
+        hooks.resumed_offline = offline_file(config, out_dir, seed);
         if (!contains(ensemble_seeds, seed))
-          spdlog::info("seed {}: resuming from the step 1 saved by an earlier run", seed);
+          spdlog::info("seed {}: resuming from the offline phase saved by an earlier run", seed);
       }
+      hooks.shared_offline = config.offline_checkpoint;
+      if (hooks.shared_offline.empty() && config.share_offline && seed != config.seeds.front())
+        // The first seed's offline phase (saved by its run) serves every later seed.
+        hooks.shared_offline = offline_file(config, out_dir, config.seeds.front());
       hooks.offline_saved = [&, seed] {
-        if (fs::is_regular_file(fs::path(seed_dir(out_dir, seed)) /
-                                methods::IlpoMethod::kStep1CheckpointFile) &&
+        if (fs::is_regular_file(offline_file(config, out_dir, seed)) &&
             !contains(record.step1_saved_seeds, seed)) {
           record.step1_saved_seeds.push_back(seed);
           data::write_file_atomically(record_path, to_json(record));

@@ -1,5 +1,5 @@
 #pragma once
-/// Builds the Method a config names, for one seed.
+/// Builds the Method a config names, for one seed, through its registration.
 
 #include <memory>
 
@@ -9,13 +9,9 @@
 
 namespace ilpo::runner {
 
-/// Whether the method learns from the demonstrations (so they must be loaded).
-bool method_uses_demonstrations(const std::string& method);
-
 /// `demos` may be empty for methods that do not use demonstrations.
 std::unique_ptr<methods::Method> make_method(const config::ExperimentConfig& config,
                                              const envs::EnvSpec& spec,
-                                             const RunDemonstrations& demos, uint64_t seed,
-                                             const std::string& run_dir);
+                                             const RunDemonstrations& demos, uint64_t seed);
 
 }  // namespace ilpo::runner

@@ -72,9 +72,11 @@ void require_same_env(const std::string& dataset_dir, const envs::EnvSpec& recor
                      " actions, " + env.name + " has " + std::to_string(env.num_actions));
 }
 
-/// ILPO on images streams step 1 from the file; BC and BCO train from memory.
+/// Methods that ask for it (ILPO's step 1) stream image demonstrations from the file; the
+/// others train from memory.
 bool streams_step1(const config::ExperimentConfig& config, const envs::EnvSpec& spec) {
-  return config.method == "ilpo" && spec.observation_space.dtype == envs::ObsDtype::UInt8;
+  return config.registration->streams_images &&
+         spec.observation_space.dtype == envs::ObsDtype::UInt8;
 }
 
 }  // namespace

@@ -11,7 +11,7 @@ namespace ilpo::sweep {
 size_t prepare_demonstrations(const std::vector<config::ExperimentConfig>& configs) {
   std::set<std::string> done;
   for (const auto& config : configs) {
-    if (!runner::method_uses_demonstrations(config.method)) continue;
+    if (!config.uses_demonstrations()) continue;
     const std::string key = config.demos.path.empty()
                                 ? (std::filesystem::path(config.demos.cache_dir) /
                                    runner::demo_cache_name(config.env, config.demos))

@@ -32,9 +32,11 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-/// The file ILPO saves step 1 in, in each seed's directory (IlpoMethod::kStep1CheckpointFile;
-/// not included here to keep LibTorch out of this file).
-constexpr const char* kStep1File = "ilpo_step1.pt";
+/// A (case, grid point)'s offline phase, trained once for all its runs (`share_offline_key`).
+struct SharedOffline {
+  std::string path;  ///< the file its seed writes, which every run then loads
+  const methods::MethodRegistration* method = nullptr;
+};
 
 /// One process to run: a sweep run, or a (case, grid point)'s shared step-1 training.
 struct Job {
@@ -143,16 +145,18 @@ class Executor {
     // Consistent even if the last sweep died mid-way; the finished runs were checked above.
     merge_results(sweep_, out_.string(), /*verify=*/false);
 
-    std::map<size_t, std::string> step1_of_group;
+    std::map<size_t, SharedOffline> step1_of_group;
     std::deque<Job> prep;
     for (size_t g = 0; g < groups.size(); ++g) {
       const size_t group = groups[g];
       const config::ExperimentConfig& c = configs[g];
-      if (c.method != "ilpo" || !c.share_step1 || !c.ilpo.step1_checkpoint.empty()) continue;
+      if (!c.share_offline || !c.offline_checkpoint.empty()) continue;
       const fs::path dir = out_ / "step1" / sweep_.groups[group].id;
-      step1_of_group[group] =
-          (dir / ("seed_" + std::to_string(sweep_.seeds.front())) / kStep1File).string();
-      prep.push_back(step1_job(group, dir));
+      step1_of_group[group] = {(dir / ("seed_" + std::to_string(sweep_.seeds.front())) /
+                                c.registration->offline_checkpoint_file)
+                                   .string(),
+                               c.registration};
+      prep.push_back(step1_job(group, dir, *c.registration));
     }
     if (!prep.empty()) {
       std::printf("sweep: training step 1 once for each of %zu (case, grid point)s\n", prep.size());
@@ -183,8 +187,10 @@ class Executor {
       if (shared != step1_of_group.end()) {
         const auto failed = failed_prep_.find(run->group);
         if (failed != failed_prep_.end()) job.blocked_reason = failed->second;
-        tree.apply_value("ilpo.step1_checkpoint", YAML::Node(shared->second), "sweep");
-        tree.apply_value("ilpo.share_step1", YAML::Node(false), "sweep");
+        const methods::MethodRegistration& method = *shared->second.method;
+        tree.apply_value(method.name + "." + method.offline_checkpoint_key,
+                         YAML::Node(shared->second.path), "sweep");
+        tree.apply_value(method.name + "." + method.share_offline_key, YAML::Node(false), "sweep");
       }
       job.config_yaml = tree.to_yaml();
       jobs.push_back(job);
@@ -205,7 +211,7 @@ class Executor {
     throw runner::Interrupted(interrupting_);
   }
 
-  Job step1_job(size_t group, const fs::path& dir) {
+  Job step1_job(size_t group, const fs::path& dir, const methods::MethodRegistration& method) {
     const SweepRun& first = *std::find_if(sweep_.runs.begin(), sweep_.runs.end(),
                                           [&](const SweepRun& r) { return r.group == group; });
     config::ConfigTree tree = run_config_tree(sweep_, first);
@@ -213,9 +219,9 @@ class Executor {
     seeds.push_back(sweep_.seeds.front());
     tree.apply_value("seeds", seeds, "sweep");
     tree.apply_value("name", YAML::Node("step1__" + sweep_.groups[group].id), "sweep");
-    // Step 1 only: no online phase; its checkpoint is what the runs need.
+    // The offline phase only: no online phase; its checkpoint is what the runs need.
     tree.apply_value("schedule.interactions", YAML::Node(0), "sweep");
-    tree.apply_value("ilpo.share_step1", YAML::Node(false), "sweep");
+    tree.apply_value(method.name + "." + method.share_offline_key, YAML::Node(false), "sweep");
     Job job;
     job.id = "step1__" + sweep_.groups[group].id;
     job.dir = dir;

@@ -9,6 +9,7 @@
 /// their curve is flat over interactions.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,17 @@ class Method {
 
   /// Learning that needs no environment (ILPO step 1, BC). Called once, before any interaction.
   virtual void train_offline() {}
+  /// Called at safe points of train_offline (ILPO: after every step-1 epoch); it may throw to
+  /// stop training (an interrupt), which discards the method. Set before train_offline.
+  virtual void set_offline_progress(std::function<void()> callback) {}
+
+  /// For methods whose registration names an offline_checkpoint_file: writes what
+  /// train_offline learned to `path`, so that a resumed run, or a later seed sharing it, loads it
+  /// instead of training again. Only the offline phase: a file with an untrained online part
+  /// would look like a usable policy.
+  virtual void save_offline(const std::string& path) const {}
+  /// Makes train_offline load the offline phase saved at `path` instead of training it.
+  virtual void load_offline_from(const std::string& path) {}
 
   /// Whether the method learns from environment interactions (ILPO step 2, BCO).
   virtual bool learns_online() const = 0;

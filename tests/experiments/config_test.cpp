@@ -11,6 +11,9 @@
 #include "experiments/config/config_schema.h"
 #include "experiments/config/config_tree.h"
 #include "experiments/config/experiment_config.h"
+#include "ilpo/methods/bc/bc_options.h"
+#include "ilpo/methods/bco/bco_options.h"
+#include "ilpo/methods/ilpo/ilpo_options.h"
 
 using ilpo::InputError;
 using ilpo::config::ConfigTree;
@@ -31,7 +34,7 @@ TEST_CASE("a config fills defaults, reads nested keys and applies --set override
   tree.apply_override("env.params.max_episode_steps=100");
   CHECK(tree.get_map("env.params").at("max_episode_steps") == "100");
   const auto experiment = ilpo::config::to_experiment_config(tree, "t");
-  CHECK(experiment.ilpo.step1_epochs == 7);
+  CHECK(experiment.options<ilpo::methods::IlpoOptions>().step1_epochs == 7);
   CHECK(experiment.env.params.at("max_episode_steps") == "100");
   // The resolved YAML reads back to the same values.
   const ConfigTree again = ConfigTree::load_string(tree.to_yaml(), "resolved");
@@ -235,19 +238,21 @@ TEST_CASE("bc and bco keys fill their options, and only the chosen method's are 
   const auto bco = experiment(
       "method: bco\nthreads: 2\nbco: {steps_per_iteration: 7, pre_interactions: 11, "
       "inverse_updates: 3, policy_updates: 4, lr: 0.01, epsilon: 0.5, normalize: false}\n");
-  CHECK(bco.bco.steps_per_iteration == 7);
-  CHECK(bco.bco.pre_interactions == 11);
-  CHECK(bco.bco.inverse_updates == 3);
-  CHECK(bco.bco.policy_updates == 4);
-  CHECK(bco.bco.adam.lr == 0.01);
-  CHECK(bco.bco.epsilon == 0.5);
-  CHECK_FALSE(bco.bco.normalise);
-  CHECK(bco.bco.threads == 2);
+  const auto& bco_options = bco.options<ilpo::methods::BcoOptions>();
+  CHECK(bco_options.steps_per_iteration == 7);
+  CHECK(bco_options.pre_interactions == 11);
+  CHECK(bco_options.inverse_updates == 3);
+  CHECK(bco_options.policy_updates == 4);
+  CHECK(bco_options.adam.lr == 0.01);
+  CHECK(bco_options.epsilon == 0.5);
+  CHECK_FALSE(bco_options.normalise);
+  CHECK(bco_options.threads == 2);
   const auto bc = experiment("method: bc\nbc: {epochs: 4, batch_size: 64, lr: 0.001}\n");
-  CHECK(bc.bc.epochs == 4);
-  CHECK(bc.bc.batch_size == 64);
-  CHECK(bc.bc.adam.lr == 0.001);
-  CHECK(bc.bc.adam.beta1 == 0.5);
+  const auto& bc_options = bc.options<ilpo::methods::BcOptions>();
+  CHECK(bc_options.epochs == 4);
+  CHECK(bc_options.batch_size == 64);
+  CHECK(bc_options.adam.lr == 0.001);
+  CHECK(bc_options.adam.beta1 == 0.5);
   // A zero learning rate passes the key's range but not BCO's own check, and only matters when
   // BCO runs.
   CHECK_THROWS_WITH(experiment("method: bco\nbco: {lr: 0}\n"),

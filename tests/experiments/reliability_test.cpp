@@ -263,7 +263,7 @@ TEST_CASE("an ILPO run interrupted in step 2 resumes to the curves of an uninter
   INFO(resumed.describe() << "\n" << resumed.out << resumed.err);
   REQUIRE(resumed.exit_status == 0);
   CHECK_THAT(resumed.out, Catch::Contains("seed 0: finished by an earlier run"));
-  CHECK_THAT(resumed.out, Catch::Contains("seed 1: resuming from the step 1"));
+  CHECK_THAT(resumed.out, Catch::Contains("seed 1: resuming from the offline phase"));
   CHECK_THAT(resumed.out, !Catch::Contains("ilpo step 1: epoch"));  // step 1 not trained again
   CHECK(without_wall_seconds(read_all(cut + "/curves.csv")) ==
         without_wall_seconds(read_all(whole + "/curves.csv")));
@@ -544,7 +544,7 @@ TEST_CASE("a damaged step-1 checkpoint of an unfinished seed is trained again on
   INFO(again.describe() << "\n" << again.err);
   REQUIRE(again.exit_status == 0);
   CHECK_THAT(again.out + again.err,
-             Catch::Contains("seed 1: the step 1 saved by an earlier run cannot be used") &&
+             Catch::Contains("seed 1: the offline phase saved by an earlier run cannot be used") &&
                  Catch::Contains("training it again"));
   CHECK(without_wall_seconds(read_all(out + "/curves.csv")) == curves);
 }

@@ -58,6 +58,12 @@ class IlpoMethod : public Method {
 
   /// Called after every step-1 epoch (set before train_offline).
   void set_epoch_callback(Step1EpochCallback callback) { epoch_callback_ = std::move(callback); }
+  void set_offline_progress(std::function<void()> callback) override {
+    set_epoch_callback([callback](const Step1EpochStats&) { callback(); });
+  }
+  /// Step 1 (save_step1); loading it is options.step1_checkpoint's.
+  void save_offline(const std::string& path) const override { save_step1(path); }
+  void load_offline_from(const std::string& path) override { options_.step1_checkpoint = path; }
   const std::vector<Step1EpochStats>& step1_history() const { return step1_history_; }
   const Step1Summary& step1_summary() const { return step1_summary_; }
   /// Writes step 1 (networks, normalisation, summary) to `path` (after train_offline).

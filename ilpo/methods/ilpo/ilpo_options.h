@@ -90,6 +90,9 @@ struct IlpoOptions {
   /// normalisation must agree with latent_actions (when set) and normalise; the step-1 training
   /// fields above are then not used (the checkpoint records the ones it was trained with).
   std::string step1_checkpoint;
+  /// Train step 1 once (the first seed) and load it for every later seed's step 2. The runner
+  /// does this (MethodRegistration::share_offline_key); the method itself never reads it.
+  bool share_step1 = false;
 
   // --- step 2 (online): action remapping
   int64_t step2_batch_size = 32;  ///< also the buffer size at which updates start
