@@ -27,4 +27,10 @@ constexpr uint64_t kBcoInverseShuffle = 301;
 constexpr uint64_t kBcoPolicyShuffle = 302;
 constexpr uint64_t kBcoExplore = 303;
 
+// LAPO.
+constexpr uint64_t kLapoStage1Shuffle = 401;
+constexpr uint64_t kLapoPolicyShuffle = 402;
+constexpr uint64_t kLapoExplore = 403;
+constexpr uint64_t kLapoDecoderSample = 404;
+
 }  // namespace ilpo::seed_streams
