@@ -280,7 +280,7 @@ void LapoMethod::decoder_step() {
   const torch::Tensor st = torch::from_blob(s.data(), {b, state_dim_}).to(device_);
   const torch::Tensor zt = torch::from_blob(z.data(), {b, options_.latent_dim}).to(device_);
   const torch::Tensor at = torch::from_blob(a.data(), {b}, torch::kInt64).to(device_);
-  const torch::Tensor loss = torch::cross_entropy(decoder_->forward(zt, st), at);
+  const torch::Tensor loss = torch::cross_entropy_loss(decoder_->forward(zt, st), at);
   decoder_optimizer_->zero_grad();
   loss.backward();
   decoder_optimizer_->step();
