@@ -68,17 +68,16 @@ TEST_CASE("LAPO's option checks name the field", "[lapo]") {
                     Contains("commitment_cost"));
   CHECK_THROWS_WITH(methods::validate(with([](auto& o) { o.ema_decay = 1.0; })),
                     Contains("ema_decay"));
-  CHECK_THROWS_WITH(methods::validate(with([](auto& o) { o.epsilon = 1.5; })),
-                    Contains("epsilon"));
+  CHECK_THROWS_WITH(methods::validate(with([](auto& o) { o.epsilon = 1.5; })), Contains("epsilon"));
   CHECK_THROWS_WITH(methods::validate(with([](auto& o) { o.decoder_batch_size = 0; })),
                     Contains("decoder_batch_size"));
   CHECK_THROWS_WITH(methods::validate(with([](auto& o) { o.policy_adam.lr = 0; })),
                     Contains("latent policy") && Contains("lr"));
   CHECK_THROWS_WITH(methods::validate(with([](auto& o) { o.net_kind = nets::NetKind::Conv; })),
                     Contains("net_kind"));
-  CHECK_THROWS_AS(methods::LapoMethod(methods::LapoOptions{}, test::cartpole_spec(),
-                                      data::TransitionSplit{}),
-                  InputError);
+  CHECK_THROWS_AS(
+      methods::LapoMethod(methods::LapoOptions{}, test::cartpole_spec(), data::TransitionSplit{}),
+      InputError);
 }
 
 TEST_CASE("LAPO's quantiser: nearest codes, straight-through gradient, VQ losses", "[lapo]") {
@@ -150,9 +149,8 @@ TEST_CASE("LAPO's quantiser: nearest codes, straight-through gradient, VQ losses
   CHECK(torch::allclose(ema->codebook(),
                         torch::tensor({0.5f, -0.5f, 4.0f, 4.0f}).reshape({1, 2, 2})));
 
-  const methods::CodeUsage usage =
-      methods::code_usage(torch::tensor({0, 1, 0, 1, 1, 1, 1, 1}, torch::kInt64).reshape({4, 2}),
-                          2);
+  const methods::CodeUsage usage = methods::code_usage(
+      torch::tensor({0, 1, 0, 1, 1, 1, 1, 1}, torch::kInt64).reshape({4, 2}), 2);
   CHECK(usage.distinct == 2);
   CHECK(usage.perplexity == Approx((2.0 + 1.0) / 2.0));
 }
@@ -172,9 +170,9 @@ TEST_CASE("LAPO's stage 1 lowers the next-state loss on CartPole demonstrations"
   // The latent carries what the state alone does not: without it (z = 0) the error is larger.
   torch::NoGradGuard no_grad;
   const torch::Tensor s = val.states.to(torch::kFloat32), s2 = val.next_states.to(torch::kFloat32);
-  const torch::Tensor blind = torch::mse_loss(
-      lapo.forward_model()->forward(s, torch::zeros({s.size(0), o.latent_dim})),
-      lapo.forward_model()->target(s, s2));
+  const torch::Tensor blind =
+      torch::mse_loss(lapo.forward_model()->forward(s, torch::zeros({s.size(0), o.latent_dim})),
+                      lapo.forward_model()->target(s, s2));
   CHECK(after < blind.item<double>());
   CHECK(lapo.offline_summary().distinct_codes >= 2);
 }

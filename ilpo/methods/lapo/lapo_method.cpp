@@ -21,7 +21,7 @@ namespace ilpo::methods {
 namespace {
 
 constexpr double kLapoNan = std::numeric_limits<double>::quiet_NaN();
-constexpr size_t kLapoLossWindow = 50;      // decoder loss column: mean of the latest steps
+constexpr size_t kLapoLossWindow = 50;         // decoder loss column: mean of the latest steps
 constexpr int64_t kLapoDiagnosticRows = 2048;  // rows of the diagnostic accuracy columns
 
 int64_t lapo_state_dim(const envs::EnvSpec& spec) {
@@ -128,8 +128,7 @@ void LapoMethod::train_stage1() {
   for (const auto& p : forward_->parameters()) params.push_back(p);
   for (int64_t epoch = 0; epoch < options_.stage1_epochs; ++epoch) {
     const std::vector<int64_t> order = permutation(n, stage1_rng_);
-    const torch::Tensor index =
-        torch::tensor(order, torch::dtype(torch::kInt64)).to(device_);
+    const torch::Tensor index = torch::tensor(order, torch::dtype(torch::kInt64)).to(device_);
     torch::Tensor state_sum = torch::zeros({}, demo_states_.options()),
                   commit_sum = torch::zeros({}, demo_states_.options());
     const int64_t steps = n / batch;
@@ -149,7 +148,8 @@ void LapoMethod::train_stage1() {
       state_sum += state_loss.detach();
       commit_sum += z.quantized.commitment_loss.detach();
     }
-    const double mean = steps > 0 ? state_sum.item<double>() / static_cast<double>(steps) : kLapoNan;
+    const double mean =
+        steps > 0 ? state_sum.item<double>() / static_cast<double>(steps) : kLapoNan;
     require_finite(mean, "lapo: stage-1 next-state loss (epoch " + std::to_string(epoch + 1) + ")");
     stage1_history_.push_back(mean);
     summary_.next_state_loss = mean;
@@ -162,9 +162,8 @@ void LapoMethod::train_stage1() {
   if (val_states_.defined())
     summary_.val_next_state_loss = next_state_loss(val_states_, val_next_states_);
   torch::NoGradGuard no_grad;
-  const CodeUsage usage =
-      code_usage(inverse_->forward(demo_states_, demo_next_states_).quantized.indices,
-                 options_.codebook_size);
+  const CodeUsage usage = code_usage(
+      inverse_->forward(demo_states_, demo_next_states_).quantized.indices, options_.codebook_size);
   summary_.perplexity = usage.perplexity;
   summary_.distinct_codes = static_cast<double>(usage.distinct);
 }
@@ -177,7 +176,8 @@ double LapoMethod::next_state_loss(const torch::Tensor& raw_states,
   const torch::Tensor s = raw_states.to(device_, torch::kFloat32),
                       s2 = raw_next_states.to(device_, torch::kFloat32);
   const torch::Tensor z = inverse_->forward(s, s2).quantized.quantized;
-  const double loss = torch::mse_loss(forward_->forward(s, z), forward_->target(s, s2)).item<double>();
+  const double loss =
+      torch::mse_loss(forward_->forward(s, z), forward_->target(s, s2)).item<double>();
   inverse_->train(was_training);
   return loss;
 }
@@ -199,8 +199,8 @@ void LapoMethod::train_latent_policy() {
     const int64_t steps = n / batch;
     for (int64_t k = 0; k < steps; ++k) {
       const torch::Tensor rows = index.narrow(0, k * batch, batch);
-      const torch::Tensor loss = torch::mse_loss(policy_->forward(demo_states_.index_select(0, rows)),
-                                                 targets.index_select(0, rows));
+      const torch::Tensor loss = torch::mse_loss(
+          policy_->forward(demo_states_.index_select(0, rows)), targets.index_select(0, rows));
       policy_optimizer_->zero_grad();
       loss.backward();
       policy_optimizer_->step();
@@ -212,9 +212,9 @@ void LapoMethod::train_latent_policy() {
   }
   if (val_states_.defined()) {
     torch::NoGradGuard no_grad;
-    summary_.val_policy_loss =
-        torch::mse_loss(policy_->forward(val_states_), target_latents(val_states_, val_next_states_))
-            .item<double>();
+    summary_.val_policy_loss = torch::mse_loss(policy_->forward(val_states_),
+                                               target_latents(val_states_, val_next_states_))
+                                   .item<double>();
   }
 }
 

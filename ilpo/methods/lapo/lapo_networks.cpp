@@ -33,8 +33,7 @@ InverseOutput LapoInverseModelImpl::forward(const torch::Tensor& raw_states,
                                             const torch::Tensor& raw_next_states) {
   const torch::Tensor x = torch::cat({state_norm(raw_states), state_norm(raw_next_states)}, 1);
   InverseOutput out;
-  out.continuous =
-      fc_out(torch::leaky_relu(fc2(torch::leaky_relu(fc1(x), leak_)), leak_));
+  out.continuous = fc_out(torch::leaky_relu(fc2(torch::leaky_relu(fc1(x), leak_)), leak_));
   out.quantized = quantizer(out.continuous);
   return out;
 }
@@ -75,8 +74,7 @@ torch::Tensor LapoLatentPolicyImpl::forward(const torch::Tensor& raw_states) {
 LapoDecoderImpl::LapoDecoderImpl(const LapoNetworkOptions& o) : leak_(o.leak) {
   check_lapo_sizes(o);
   state_norm = register_module("state_norm", nets::Standardizer(lapo_norm_options(o.state_dim)));
-  fc1 = register_module("fc1",
-                        torch::nn::Linear(o.latent_dim() + o.state_dim, o.decoder_hidden1));
+  fc1 = register_module("fc1", torch::nn::Linear(o.latent_dim() + o.state_dim, o.decoder_hidden1));
   fc2 = register_module("fc2", torch::nn::Linear(o.decoder_hidden1, o.decoder_hidden2));
   fc_out = register_module("fc_out", torch::nn::Linear(o.decoder_hidden2, o.num_actions));
 }

@@ -20,8 +20,8 @@ VectorQuantizerImpl::VectorQuantizerImpl(const VectorQuantizerOptions& options)
       torch::empty({options.num_codebooks, options.codebook_size, part()}).uniform_(-range, range);
   if (options.ema) {
     codebook_ = register_buffer("codebook", init);
-    ema_count_ = register_buffer("ema_count",
-                                 torch::ones({options.num_codebooks, options.codebook_size}));
+    ema_count_ =
+        register_buffer("ema_count", torch::ones({options.num_codebooks, options.codebook_size}));
     ema_sum_ = register_buffer("ema_sum", init.clone());
   } else {
     codebook_ = register_parameter("codebook", init);
@@ -41,8 +41,8 @@ torch::Tensor VectorQuantizerImpl::nearest(const torch::Tensor& parts) const {
   // ||x - e||² = ||x||² - 2 x·e + ||e||², per codebook: N x B x M.
   const torch::Tensor x = parts.detach().transpose(0, 1);  // N x B x P
   const torch::Tensor e = codebook_.detach();              // N x M x P
-  const torch::Tensor d = x.pow(2).sum(2, true) - 2.0 * torch::bmm(x, e.transpose(1, 2)) +
-                          e.pow(2).sum(2).unsqueeze(1);
+  const torch::Tensor d =
+      x.pow(2).sum(2, true) - 2.0 * torch::bmm(x, e.transpose(1, 2)) + e.pow(2).sum(2).unsqueeze(1);
   return d.argmin(2).transpose(0, 1).contiguous();  // B x N
 }
 
@@ -68,8 +68,7 @@ QuantizerOutput VectorQuantizerImpl::forward(const torch::Tensor& latents) {
   if (options_.ema && is_training()) ema_update(parts, indices);
   QuantizerOutput out;
   out.indices = indices;
-  out.commitment_loss =
-      options_.commitment_cost * torch::mse_loss(latents, chosen.detach());
+  out.commitment_loss = options_.commitment_cost * torch::mse_loss(latents, chosen.detach());
   out.codebook_loss = options_.ema ? torch::zeros({}, latents.options())
                                    : torch::mse_loss(chosen, latents.detach());
   out.quantized = latents + (chosen - latents).detach();
