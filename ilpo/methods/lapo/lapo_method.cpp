@@ -72,6 +72,7 @@ LapoMethod::LapoMethod(LapoOptions options, envs::EnvSpec spec,
   n.hidden = options_.hidden;
   n.decoder_hidden1 = options_.decoder_hidden1;
   n.decoder_hidden2 = options_.decoder_hidden2;
+  n.decoder_reads_state = options_.decoder_reads_state;
   n.leak = options_.leak;
   n.quantizer.dim = options_.latent_dim;
   n.quantizer.num_codebooks = options_.num_codebooks;

@@ -71,17 +71,19 @@ torch::Tensor LapoLatentPolicyImpl::forward(const torch::Tensor& raw_states) {
       torch::leaky_relu(fc2(torch::leaky_relu(fc1(state_norm(raw_states)), leak_)), leak_));
 }
 
-LapoDecoderImpl::LapoDecoderImpl(const LapoNetworkOptions& o) : leak_(o.leak) {
+LapoDecoderImpl::LapoDecoderImpl(const LapoNetworkOptions& o)
+    : leak_(o.leak), reads_state_(o.decoder_reads_state) {
   check_lapo_sizes(o);
   state_norm = register_module("state_norm", nets::Standardizer(lapo_norm_options(o.state_dim)));
-  fc1 = register_module("fc1", torch::nn::Linear(o.latent_dim() + o.state_dim, o.decoder_hidden1));
+  fc1 = register_module("fc1", torch::nn::Linear(o.latent_dim() + (reads_state_ ? o.state_dim : 0),
+                                                 o.decoder_hidden1));
   fc2 = register_module("fc2", torch::nn::Linear(o.decoder_hidden1, o.decoder_hidden2));
   fc_out = register_module("fc_out", torch::nn::Linear(o.decoder_hidden2, o.num_actions));
 }
 
 torch::Tensor LapoDecoderImpl::forward(const torch::Tensor& latents,
                                        const torch::Tensor& raw_states) {
-  const torch::Tensor x = torch::cat({latents, state_norm(raw_states)}, 1);
+  const torch::Tensor x = reads_state_ ? torch::cat({latents, state_norm(raw_states)}, 1) : latents;
   return fc_out(torch::leaky_relu(fc2(torch::leaky_relu(fc1(x), leak_)), leak_));
 }
 

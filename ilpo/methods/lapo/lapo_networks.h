@@ -6,7 +6,8 @@
 ///  - forward model p(s' | s, z): concat(s, z_q) -> FC(h) -> lrelu -> FC(h) -> lrelu -> FC(D),
 ///    the predicted change s' - s in standardised change coordinates (delta_norm);
 ///  - latent policy π(z | s): s -> FC(h) -> lrelu -> FC(h) -> lrelu -> FC(latent);
-///  - decoder π(a | z, s): concat(z, s) -> FC(h1) -> lrelu -> FC(h2) -> lrelu -> FC(|A|), logits.
+///  - decoder π(a | z, s): concat(z, s) -> FC(h1) -> lrelu -> FC(h2) -> lrelu -> FC(|A|), logits
+///    (z alone with decoder_reads_state false).
 
 #include <cstdint>
 
@@ -24,6 +25,7 @@ struct LapoNetworkOptions {
   int64_t num_actions = 2;
   int64_t hidden = 128;
   int64_t decoder_hidden1 = 64, decoder_hidden2 = 32;
+  bool decoder_reads_state = true;  ///< false: the decoder ignores its state argument
   double leak = 0.2;
   VectorQuantizerOptions quantizer;  ///< its dim is the latent size
   int64_t latent_dim() const { return quantizer.dim; }
@@ -84,6 +86,7 @@ class LapoDecoderImpl : public torch::nn::Module {
 
  private:
   double leak_;
+  bool reads_state_;
   torch::nn::Linear fc1{nullptr}, fc2{nullptr}, fc_out{nullptr};
 };
 TORCH_MODULE(LapoDecoder);

@@ -61,6 +61,11 @@ struct LapoOptions {
   /// authors' code retrains its decoder from scratch on batches of 512 with Adam's default lr).
   int64_t decoder_batch_size = 32;
   common::AdamConfig decoder_adam{2e-3, 0.9, 0.999, 1e-8};
+  /// Whether the decoder reads the state as well as z: π(a | z, s) (true, chosen here: an
+  /// action's effect on s' - s can depend on s) or π(a | z) (false, the authors' code, whose
+  /// decoder maps the latent alone to action logits and so carries what it learns at the states
+  /// the agent has visited over to every other state).
+  bool decoder_reads_state = true;
   int64_t decoder_hidden1 = 64;  ///< decoder MLP widths (chosen here: ILPO's remap head)
   int64_t decoder_hidden2 = 32;
   /// Decoder steps per observed transition once a batch is stored (ILPO's step 2: 1).
