@@ -187,7 +187,7 @@ torch::Tensor LapoMethod::target_latents(const torch::Tensor& raw_states,
                                          const torch::Tensor& raw_next_states) {
   torch::NoGradGuard no_grad;
   const InverseOutput z = inverse_->forward(raw_states, raw_next_states);
-  return options_.quantised_latents ? z.quantized.quantized : z.continuous;
+  return options_.quantized_latents ? z.quantized.quantized : z.continuous;
 }
 
 void LapoMethod::train_latent_policy() {
@@ -255,7 +255,7 @@ void LapoMethod::observe_online(const OnlineTransition& t) {
   actions_.push_back(t.action);
   order_.push_back(static_cast<int64_t>(order_.size()));
   if (buffer_size() < options_.decoder_batch_size) return;
-  for (int64_t u = 0; u < options_.decoder_updates_per_interaction; ++u) decoder_step();
+  for (int64_t u = 0; u < options_.decoder_updates; ++u) decoder_step();
 }
 
 void LapoMethod::decoder_step() {
@@ -318,7 +318,7 @@ std::vector<Metric> LapoMethod::metrics() const {
     const auto inverse = inverse_.ptr();
     const auto policy = policy_.ptr();
     const InverseOutput z = inverse->forward(diagnostic_states_, diagnostic_next_states_);
-    const torch::Tensor latents = options_.quantised_latents ? z.quantized.quantized : z.continuous;
+    const torch::Tensor latents = options_.quantized_latents ? z.quantized.quantized : z.continuous;
     const auto accuracy = [&](const torch::Tensor& zs) {
       return decoder->forward(zs, diagnostic_states_)
           .argmax(1)

@@ -23,8 +23,7 @@ void validate(const LapoOptions& o) {
   require_option(o.decoder_batch_size >= 1, m, "decoder_batch_size must be >= 1");
   require_option(o.decoder_hidden1 >= 1 && o.decoder_hidden2 >= 1, m,
                  "decoder_hidden1 and decoder_hidden2 must be >= 1");
-  require_option(o.decoder_updates_per_interaction >= 0, m,
-                 "decoder_updates_per_interaction must be >= 0");
+  require_option(o.decoder_updates >= 0, m, "decoder_updates must be >= 0");
   require_option(o.epsilon >= 0.0 && o.epsilon <= 1.0, m, "epsilon must lie in [0, 1]");
   require_option(o.leak >= 0.0, m, "leak must be >= 0");
   require_option(o.threads >= 1, m, "threads must be >= 1");

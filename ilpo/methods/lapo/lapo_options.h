@@ -53,7 +53,7 @@ struct LapoOptions {
   /// What the latent policy regresses and the decoder reads: the inverse model's quantised
   /// latent z_q (true) or its continuous output z_e before quantisation (false, the authors'
   /// code: stage 2 regresses "la", not "la_q", and the online decoder reads "la" too).
-  bool quantised_latents = false;
+  bool quantized_latents = false;
 
   // Stage 2 online: decoder π(a | z, s) trained on the agent's own transitions.
   /// Rows per decoder update; updates start once the buffer holds one batch. Chosen here: 32
@@ -69,7 +69,7 @@ struct LapoOptions {
   int64_t decoder_hidden1 = 64;  ///< decoder MLP widths (chosen here: ILPO's remap head)
   int64_t decoder_hidden2 = 32;
   /// Decoder steps per observed transition once a batch is stored (ILPO's step 2: 1).
-  int64_t decoder_updates_per_interaction = 1;
+  int64_t decoder_updates = 1;
   /// Probability of a uniformly random action while training online (ILPO's ε, so both spend
   /// the same budget on exploration).
   double epsilon = 0.2;
