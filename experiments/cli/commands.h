@@ -5,7 +5,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include <string>
+
 namespace ilpo::cli {
+
+/// Parses `argv` and runs the subcommand, with every environment, expert and method registered
+/// so far; returns the exit status (documented in experiments/main.cpp). Bad input, divergence
+/// and internal errors are reported in one line on stderr, never thrown.
+int run_command_line(int argc, char** argv, const std::string& description);
 
 void add_all_commands(CLI::App& app);  // every subcommand and --version
 
