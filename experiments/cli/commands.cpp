@@ -22,6 +22,7 @@ void add_all_commands(CLI::App& app) {
   add_render_command(app);
   add_collect_command(app);
   add_run_command(app);
+  add_config_command(app);
   add_sweep_command(app);
   add_eval_command(app);
   add_predictions_command(app);

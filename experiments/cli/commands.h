@@ -23,6 +23,7 @@ void add_methods_command(CLI::App& app);
 void add_render_command(CLI::App& app);  // `envs render`; after add_envs_command
 void add_bench_command(CLI::App& app);
 void add_run_command(CLI::App& app);
+void add_config_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_predictions_command(CLI::App& app);
 void add_labels_command(CLI::App& app);

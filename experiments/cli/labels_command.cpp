@@ -17,10 +17,10 @@
 #include "experiments/cli/checkpoint_path.h"
 #include "experiments/cli/cli_checks.h"
 #include "experiments/cli/commands.h"
-#include "ilpo/checkpoint/ilpo_checkpoint.h"
 #include "ilpo/common/device.h"
 #include "ilpo/common/observation_tensor.h"
 #include "ilpo/methods/ilpo/checkpoint_policy.h"
+#include "ilpo/methods/ilpo/ilpo_checkpoint.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
 #include "ilpo/methods/ilpo/latent_labeling.h"
 

@@ -18,9 +18,9 @@
 #include "experiments/cli/checkpoint_path.h"
 #include "experiments/cli/cli_checks.h"
 #include "experiments/cli/commands.h"
-#include "ilpo/checkpoint/ilpo_checkpoint.h"
 #include "ilpo/data/atomic_file.h"
 #include "ilpo/data/image_subset.h"
+#include "ilpo/methods/ilpo/ilpo_checkpoint.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
 #include "ilpo/methods/ilpo/latent_labeling.h"
 

@@ -1,5 +1,4 @@
-// `ilpo run CONFIG.yaml [--set key=value ...] [--out DIR]`, `ilpo config describe` and
-// `ilpo config show CONFIG.yaml [--set key=value ...]`.
+// `ilpo run CONFIG.yaml [--set key=value ...] [--out DIR]`.
 // `ilpo run` exits with 0 when every seed finished, 2 for bad input or output that cannot be
 // written, 3 when a method diverged, 130 / 143 after SIGINT / SIGTERM (the run resumes when the
 // same command is run again) and 1 for anything else; run.json in the results directory says
@@ -10,7 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "experiments/cli/commands.h"
-#include "experiments/config/config_schema.h"
+#include "experiments/cli/config_arguments.h"
 #include "experiments/config/config_tree.h"
 #include "experiments/config/experiment_config.h"
 #include "experiments/runner/experiment_runner.h"
@@ -21,9 +20,7 @@ namespace ilpo::cli {
 
 namespace {
 
-struct RunArgs {
-  std::string config_path;
-  std::vector<std::string> overrides;
+struct RunArgs : ConfigArguments {
   std::string out_dir;
   bool overwrite = false;
 };
@@ -31,25 +28,8 @@ struct RunArgs {
 /// `ilpo run`'s exit status when a method diverged (a NaN or infinite loss or return).
 constexpr int kDivergedExitStatus = 3;
 
-/// The config file (or the built-in defaults) with its bases and --set overrides applied.
-config::ConfigTree resolve_tree(const RunArgs& args, config::SweepBlock sweep) {
-  config::ConfigTree tree = args.config_path.empty()
-                                ? config::ConfigTree()
-                                : config::ConfigTree::load_file(args.config_path, sweep);
-  for (const auto& assignment : args.overrides) tree.apply_override(assignment);
-  return tree;
-}
-
-/// Validates the tree as a run; an unnamed config is named after its file.
-config::ExperimentConfig to_experiment(const RunArgs& args, const config::ConfigTree& tree) {
-  const std::string stem = args.config_path.empty()
-                               ? "default"
-                               : std::filesystem::path(args.config_path).stem().string();
-  return config::to_experiment_config(tree, stem);
-}
-
 void run(const RunArgs& args) {
-  const config::ConfigTree tree = resolve_tree(args, config::SweepBlock::Reject);
+  const config::ConfigTree tree = resolve_config_tree(args, config::SweepBlock::Reject);
   const config::ExperimentConfig experiment = to_experiment(args, tree);
   const std::string out = args.out_dir.empty() ? "runs/" + experiment.name : args.out_dir;
   spdlog::info("{}: {} on {}, seeds {}, results in {}", experiment.name, experiment.method,
@@ -78,18 +58,6 @@ void run(const RunArgs& args) {
 }
 
 /// The config as a run would resolve it (bases, overrides and defaults), and its sweep block.
-void show(const RunArgs& args) {
-  const config::ConfigTree tree = resolve_tree(args, config::SweepBlock::Extract);
-  to_experiment(args, tree);  // validated as `ilpo run` would
-  std::fputs(tree.to_yaml().c_str(), stdout);
-  if (!tree.sweep_block().IsNull()) {
-    YAML::Emitter out;
-    out << YAML::BeginMap << YAML::Key << "sweep" << YAML::Value << tree.sweep_block()
-        << YAML::EndMap;
-    std::printf("%s\n", out.c_str());
-  }
-}
-
 }  // namespace
 
 void add_run_command(CLI::App& app) {
@@ -105,21 +73,6 @@ void add_run_command(CLI::App& app) {
                 "remove the results of another config, seeds or dataset in --out first (without: "
                 "refused; the same config resumes)");
   cmd->callback([args] { run(*args); });
-
-  auto* config_cmd = app.add_subcommand("config", "experiment config keys");
-  config_cmd->require_subcommand(1);
-  auto markdown = std::make_shared<bool>(false);
-  auto* describe =
-      config_cmd->add_subcommand("describe", "print every key with type, default, range, meaning");
-  describe->add_flag("--markdown", *markdown, "as the Markdown table of docs/config.md");
-  describe->callback(
-      [markdown] { std::fputs(config::describe_schema(*markdown).c_str(), stdout); });
-  auto shown = std::make_shared<RunArgs>();
-  auto* show_cmd = config_cmd->add_subcommand(
-      "show", "print a config as a run resolves it: its bases, --set overrides and defaults");
-  show_cmd->add_option("config", shown->config_path, "YAML experiment config")->required();
-  show_cmd->add_option("--set", shown->overrides, "override a key, as for ilpo run");
-  show_cmd->callback([shown] { show(*shown); });
 }
 
 }  // namespace ilpo::cli

@@ -10,7 +10,7 @@
 #include "experiments/cli/commands.h"
 #include "experiments/runner/interrupt.h"
 #include "experiments/slurm/slurm_job.h"
-#include "experiments/sweep/run_record.h"
+#include "experiments/sweep/completion_record.h"
 #include "experiments/sweep/sweep_executor.h"
 #include "experiments/sweep/sweep_merge.h"
 #include "experiments/sweep/sweep_spec.h"
@@ -82,7 +82,7 @@ void submit_to_slurm(const SweepArgs& args, const sweep::Sweep& sweep, const std
   job.out_dir = fs::absolute(out).lexically_normal().string();
   job.total_runs = sweep.runs.size();
   for (const auto& run : sweep.runs) {
-    const auto record = sweep::read_record((fs::path(job.out_dir) / "runs" / run.id).string());
+    const auto record = sweep::read_completion_record((fs::path(job.out_dir) / "runs" / run.id).string());
     if (!record || !record->ok()) job.unfinished_runs.push_back(run.index);
   }
   slurm::SlurmOptions options = args.slurm_options;

@@ -5,8 +5,10 @@
 ///   config.yaml   the resolved config (every default filled in)
 ///   curves.csv    one row per evaluation of every seed (rewritten atomically after each)
 ///   summary.csv   one row per finished seed: final and best return, interactions to the expert
-///   seed_S/       per-seed checkpoints (methods that have networks); ILPO's ilpo_step1.pt is
-///                 written as soon as step 1 ends, ilpo_step2.pt when the seed finishes
+///   seed_S/       per-seed checkpoints (methods that have networks); a method that saves its
+///                 offline phase (MethodRegistration::offline_checkpoint_file, ILPO's
+///                 ilpo_step1.pt) writes it as soon as that phase ends, the rest when the seed
+///                 finishes
 /// Every file is written to a temporary name and renamed, so each only ever holds complete rows.
 ///
 /// How a run ends (the `ilpo run` exit status in brackets): finished (0); bad input found before
@@ -22,12 +24,12 @@
 /// checksum — continues it instead of starting afresh:
 ///   - seeds listed in finished_seeds keep their rows of curves.csv and summary.csv and are not
 ///     run again;
-///   - an unfinished seed whose seed_S/ilpo_step1.pt this run wrote (step1_saved_seeds) loads it
-///     (ILPO's step1_checkpoint) instead of training step 1 again, then runs step 2 from its
-///     start; its partial rows are dropped.
+///   - an unfinished seed whose saved offline phase this run wrote (step1_saved_seeds; ILPO's
+///     seed_S/ilpo_step1.pt) loads it (Method::load_offline_from) instead of training it again,
+///     then runs the online phase from its start; its partial rows are dropped.
 /// ILPO's step 2 draws only from its own seeded streams (exploration, replay) and its networks
 /// are initialised before step 1, so a resumed seed's curve equals an uninterrupted one in every
-/// column but wall_seconds. A step-1 checkpoint that does not load is trained again. A directory
+/// column but wall_seconds. A saved offline phase that does not load is trained again. A directory
 /// whose run.json belongs to another config, seeds or dataset is refused (exit 2) unless
 /// RunContext::overwrite, which removes that run's files first; one without a readable run.json
 /// starts afresh and trusts none of the old checkpoints. While a run writes its directory it

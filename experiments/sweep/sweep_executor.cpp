@@ -105,7 +105,7 @@ class Executor {
     for (const auto& run : sweep_.runs) {
       if (!in_shard(run.index, options_.shard_index, options_.shard_count)) continue;
       ++outcome_.selected;
-      const auto record = read_record(run_dir(run).string());
+      const auto record = read_completion_record(run_dir(run).string());
       std::string damage;
       if (record && record->ok()) damage = damaged_results(run_dir(run).string());
       if (record && record->ok() && damage.empty()) {
@@ -167,7 +167,7 @@ class Executor {
     stop_if_interrupted();
     if (options_.prepare_only) {
       for (const auto& [group, reason] : failed_prep_) {
-        RunRecord failure;
+        CompletionRecord failure;
         failure.id = "step1__" + sweep_.groups[group].id;
         failure.status = "failed";
         failure.error = reason;
@@ -289,7 +289,7 @@ class Executor {
       }
       return std::nullopt;
     }
-    if (const auto record = read_record(job.dir.string()); record && record->ok()) {
+    if (const auto record = read_completion_record(job.dir.string()); record && record->ok()) {
       if (job.is_run) {
         ++outcome_.already_finished;  // finished by another process meanwhile
         --remaining_;
@@ -298,13 +298,13 @@ class Executor {
     }
     forget_previous_attempt(job.dir);
     if (!job.blocked_reason.empty()) {
-      RunRecord record;
+      CompletionRecord record;
       record.id = job.id;
       record.index = job.index;
       record.status = "failed";
       record.started = record.ended = utc_now();
       record.error = job.blocked_reason;
-      write_record(job.dir.string(), record);
+      write_completion_record(job.dir.string(), record);
       report(job, record);
       return std::nullopt;
     }
@@ -334,7 +334,7 @@ class Executor {
       std::fflush(stdout);
       return;
     }
-    RunRecord record;
+    CompletionRecord record;
     record.id = r.job.id;
     record.index = r.job.index;
     record.exit_code = exit.exit_code;
@@ -350,7 +350,7 @@ class Executor {
       if (exit.signal) record.error = "killed by signal " + std::to_string(exit.signal);
       if (record.error.empty()) record.error = "exit status " + std::to_string(exit.exit_code);
     }
-    write_record(r.job.dir.string(), record);
+    write_completion_record(r.job.dir.string(), record);
     r.lock.release();
     if (r.job.is_run) {
       session_seconds_ += record.seconds;
@@ -362,7 +362,7 @@ class Executor {
     report(r.job, record);
   }
 
-  void report(const Job& job, const RunRecord& record) {
+  void report(const Job& job, const CompletionRecord& record) {
     if (!job.is_run) {
       std::printf("sweep: step 1 %s %s in %.1f s%s%s\n", job.id.c_str(),
                   record.ok() ? "trained" : "FAILED", record.seconds, record.ok() ? "" : ": ",

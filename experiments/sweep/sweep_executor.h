@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/sweep/run_record.h"
+#include "experiments/sweep/completion_record.h"
 #include "experiments/sweep/sweep_spec.h"
 
 namespace ilpo::sweep {
@@ -35,7 +35,7 @@ struct SweepOutcome {
   size_t already_finished = 0;  ///< skipped: finished before this sweep started
   size_t finished = 0;          ///< finished in this sweep
   size_t elsewhere = 0;         ///< left to another process that holds their lock
-  std::vector<RunRecord> failures;
+  std::vector<CompletionRecord> failures;
 };
 
 /// Whether run `index` belongs to shard `shard_index` of `shard_count`.

@@ -9,7 +9,7 @@
 #include "envs/input_error.h"
 #include "experiments/config/config_tree.h"
 #include "experiments/runner/learning_curve.h"
-#include "experiments/sweep/run_record.h"
+#include "experiments/sweep/completion_record.h"
 #include "ilpo/data/atomic_file.h"
 #include "ilpo/data/file_lock.h"
 
@@ -116,7 +116,7 @@ MergeResult merge_results(const Sweep& sweep, const std::string& out_dir, bool v
   MergeResult result;
   for (const auto& run : sweep.runs) {
     const fs::path run_dir = fs::path(out_dir) / "runs" / run.id;
-    const auto record = read_record(run_dir.string());
+    const auto record = read_completion_record(run_dir.string());
     if (!record || !record->ok()) continue;
     if (const std::string damage = verify ? damaged_results(run_dir.string()) : ""; !damage.empty())
       throw InputError("run " + run.id + " finished, but its results are damaged: " + damage +

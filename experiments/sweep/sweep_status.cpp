@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "envs/input_error.h"
-#include "experiments/sweep/run_record.h"
+#include "experiments/sweep/completion_record.h"
 #include "experiments/sweep/sweep_merge.h"
 #include "ilpo/data/file_lock.h"
 
@@ -39,7 +39,7 @@ SweepStatus read_status(const std::string& out_dir) {
     const fs::path dir = fs::path(out_dir) / "runs" / run.id;
     RunStatus s;
     s.run = &run;
-    const auto record = read_record(dir.string());
+    const auto record = read_completion_record(dir.string());
     if (data::FileLock::is_held_elsewhere((dir / kLockFile).string())) {
       s.state = RunState::Running;
     } else if (record) {

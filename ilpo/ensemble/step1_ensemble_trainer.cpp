@@ -78,7 +78,7 @@ std::vector<methods::Step1Summary> Step1EnsembleTrainer::fit(
   if (n < batch)
     throw InputError("ensemble step 1: " + std::to_string(n) +
                      " training transitions, fewer than one batch (" + std::to_string(batch) + ")");
-  if (options_.normalise) {
+  if (options_.normalize) {
     torch::NoGradGuard no_grad;
     for (auto& model : models_)
       model->fit_normalization(train.states, train.next_states - train.states);
@@ -179,7 +179,7 @@ std::vector<methods::Step1Summary> Step1EnsembleTrainer::fit(
     s.steps = steps_;
     s.batch_size = batch;
     s.adam = options_.adam;
-    s.normalise = options_.normalise;
+    s.normalize = options_.normalize;
     const auto& h = history_[static_cast<size_t>(c)];
     if (!h.empty()) {
       s.l_min = h.back().l_min;

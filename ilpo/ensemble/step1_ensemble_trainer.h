@@ -30,7 +30,7 @@ using EnsembleEpochCallback = std::function<void(int64_t copy, const methods::St
 class Step1EnsembleTrainer {
  public:
   /// `models` (same options, same device, already holding their initial weights) train with the
-  /// shared fields of `options` (epochs, batch_size, adam, normalise, eval_batch_size; its seed is
+  /// shared fields of `options` (epochs, batch_size, adam, normalize, eval_batch_size; its seed is
   /// ignored) and copy k shuffles with `shuffle_seeds[k]`. Throws ilpo::InputError for mismatched
   /// sizes or models that cannot be stacked. Calls keep_freed_memory_mapped() (process-wide).
   Step1EnsembleTrainer(std::vector<nets::LatentModel> models, methods::Step1Options options,

@@ -7,7 +7,7 @@
 
 #include "envs/input_error.h"
 #include "envs/random.h"
-#include "ilpo/checkpoint/ilpo_checkpoint.h"
+#include "ilpo/methods/ilpo/ilpo_checkpoint.h"
 #include "ilpo/common/device.h"
 #include "ilpo/common/seeding.h"
 #include "ilpo/ensemble/step1_ensemble_trainer.h"
@@ -57,7 +57,7 @@ std::vector<TrainedStep1> train_step1_ensemble(const methods::IlpoOptions& base,
   options.epochs = base.step1_epochs;
   options.batch_size = base.step1_batch_size;
   options.adam = base.step1_adam;
-  options.normalise = base.normalise;
+  options.normalize = base.normalize;
   Step1EnsembleTrainer trainer(models, options, shuffle_seeds);
   const std::vector<methods::Step1Summary> summaries =
       trainer.fit(demonstrations.train, demonstrations.validation, on_epoch);

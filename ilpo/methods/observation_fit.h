@@ -11,9 +11,9 @@
 namespace ilpo::methods {
 
 /// Throws ilpo::InputError unless `kind`'s networks read `spec`'s observations (mlp: vectors,
-/// conv: images) and `normalise` is asked only of vectors. `section` is the method's config
+/// conv: images) and `normalize` is asked only of vectors. `section` is the method's config
 /// section ("ilpo", "bc", "bco"), so the message names the key to change.
-void check_observation_fit(const std::string& section, nets::NetKind kind, bool normalise,
+void check_observation_fit(const std::string& section, nets::NetKind kind, bool normalize,
                            const envs::EnvSpec& spec);
 
 }  // namespace ilpo::methods

@@ -1,6 +1,6 @@
 #pragma once
 /// Pieces most registrations share (MethodRegistration, method_registry.h): for option structs
-/// with the usual `net_kind`, `threads`, `device`, `normalise` and `seed` fields, and methods
+/// with the usual `net_kind`, `threads`, `device`, `normalize` and `seed` fields, and methods
 /// built as M(Options, EnvSpec, TransitionSplit). Included by registration files only (it
 /// brings in LibTorch through the demonstrations' tensors).
 
@@ -28,7 +28,7 @@ auto validate_options_and_observations(std::string section) {
   return [section](const std::any& any, const ConfigContext& context) {
     const auto& options = options_as<Options>(any);
     validate(options);
-    check_observation_fit(section, options.net_kind, options.normalise, context.spec);
+    check_observation_fit(section, options.net_kind, options.normalize, context.spec);
   };
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 /// ILPO's step-1 network: the embedding E_p, the generator G and the latent policy π, plus the
 /// standardisation of states and deltas the model was trained with (identity when training did
-/// not normalise). Everything it holds moves with `.to(device)` and is saved with the module.
+/// not normalize). Everything it holds moves with `.to(device)` and is saved with the module.
 ///
 /// Two coordinate systems: *raw* (as the environment reports states) and *model* (states and
 /// deltas after the standardisers). `forward` works in model coordinates; `to_model_states` and

@@ -10,7 +10,7 @@
 
 #include "core_test_utils.h"
 #include "envs/input_error.h"
-#include "ilpo/checkpoint/ilpo_checkpoint.h"
+#include "ilpo/methods/ilpo/ilpo_checkpoint.h"
 #include "stored_zip.h"
 
 using namespace ilpo;
@@ -65,7 +65,7 @@ TEST_CASE("a step-1 checkpoint restores identical outputs and its summary", "[il
   summary.steps = 1234;
   summary.batch_size = 32;
   summary.adam = {2e-4, 0.5, 0.999, 1e-8};
-  summary.normalise = true;
+  summary.normalize = true;
   summary.seed = 0xfedcba9876543210ULL;  // above INT64_MAX: stored as its bit pattern
   summary.l_min = 0.25;
   summary.l_exp = 0.5;
@@ -85,7 +85,7 @@ TEST_CASE("a step-1 checkpoint restores identical outputs and its summary", "[il
   CHECK(loaded.summary.epochs == 7);
   CHECK(loaded.summary.steps == 1234);
   CHECK(loaded.summary.seed == 0xfedcba9876543210ULL);
-  CHECK(loaded.summary.normalise);
+  CHECK(loaded.summary.normalize);
   CHECK(loaded.summary.adam.beta1 == 0.5);
   CHECK(loaded.summary.l_exp == 0.5);
   CHECK(std::isnan(loaded.summary.val_l_min));

@@ -55,7 +55,7 @@ double max_buffer_difference(const nets::LatentModel& a, const nets::LatentModel
 methods::IlpoOptions small_options() {
   methods::IlpoOptions o;
   o.step1_epochs = 3;  // 3 epochs of 100 batches: 300 gradient steps
-  o.normalise = true;
+  o.normalize = true;
   return o;
 }
 
@@ -82,7 +82,7 @@ TEST_CASE("step-1 ensemble of 3 seeds matches 3 separate IlpoMethod runs", "[ens
     CHECK(got.seed == want.seed);
     CHECK(got.steps == want.steps);
     CHECK(got.steps == 300);
-    CHECK(got.normalise == want.normalise);
+    CHECK(got.normalize == want.normalize);
     CHECK(got.l_min == Approx(want.l_min).epsilon(1e-4));
     CHECK(got.l_exp == Approx(want.l_exp).epsilon(1e-4));
     CHECK(got.val_l_min == Approx(want.val_l_min).epsilon(1e-3));

@@ -213,7 +213,7 @@ TEST_CASE("a saved step 1 is reused by another run and must fit its options",
       std::filesystem::temp_directory_path() / ("ilpo_method_test_" + std::to_string(::getpid()));
   const std::string path = (dir / "step1.pt").string();
   methods::IlpoOptions o = quick_ilpo_options();
-  o.normalise = true;
+  o.normalize = true;
   methods::IlpoMethod first(o, spec, ilpo_split());
   first.train_offline();
   first.save_step1(path);
@@ -240,7 +240,7 @@ TEST_CASE("a saved step 1 is reused by another run and must fit its options",
   methods::IlpoMethod bad_z(wrong_z, spec, ilpo_split());
   CHECK_THROWS_AS(bad_z.train_offline(), InputError);
   methods::IlpoOptions wrong_norm = o;
-  wrong_norm.normalise = false;
+  wrong_norm.normalize = false;
   methods::IlpoMethod bad_norm(wrong_norm, spec, ilpo_split());
   CHECK_THROWS_AS(bad_norm.train_offline(), InputError);
   std::error_code ec;

@@ -164,7 +164,7 @@ TEST_CASE("BC and BCO with conv networks learn from CoinRun pixels and act on th
 
   methods::BcOptions bc_options;
   bc_options.net_kind = nets::NetKind::Conv;
-  bc_options.normalise = false;
+  bc_options.normalize = false;
   bc_options.epochs = 2;
   bc_options.batch_size = 16;
   methods::BcMethod bc(bc_options, spec, {demos.train, demos.train});
@@ -172,12 +172,12 @@ TEST_CASE("BC and BCO with conv networks learn from CoinRun pixels and act on th
   REQUIRE(bc.epoch_losses().size() == 2);
   CHECK(std::isfinite(bc.epoch_losses().back()));
   greedy_in_range(bc);
-  bc_options.normalise = true;  // standardising pixels is refused, as for ILPO
+  bc_options.normalize = true;  // standardising pixels is refused, as for ILPO
   CHECK_THROWS_AS(methods::BcMethod(bc_options, spec, {demos.train, demos.train}), InputError);
 
   methods::BcoOptions bco_options;
   bco_options.net_kind = nets::NetKind::Conv;
-  bco_options.normalise = false;
+  bco_options.normalize = false;
   bco_options.pre_interactions = 8;
   bco_options.steps_per_iteration = 4;
   bco_options.inverse_updates = 3;

@@ -233,7 +233,7 @@ TEST_CASE("normalisation fits and stores the training statistics", "[ilpo][step1
   CHECK_FALSE(model->normalizes());
   methods::Step1Options o;
   o.epochs = 1;
-  o.normalise = true;
+  o.normalize = true;
   methods::Step1Trainer(model, o).fit(train, {});
   CHECK(model->normalizes());
   const torch::Tensor deltas = train.next_states - train.states;
@@ -244,7 +244,7 @@ TEST_CASE("normalisation fits and stores the training statistics", "[ilpo][step1
   CHECK(batch.deltas.std(0, false).sub(1).abs().max().item<double>() < 1e-4);
 
   nets::LatentModel plain = make_model(2, 2, 32);
-  o.normalise = false;
+  o.normalize = false;
   methods::Step1Trainer(plain, o).fit(train, {});
   CHECK_FALSE(plain->normalizes());
 }

@@ -245,7 +245,7 @@ TEST_CASE("bc and bco keys fill their options, and only the chosen method's are 
   CHECK(bco_options.policy_updates == 4);
   CHECK(bco_options.adam.lr == 0.01);
   CHECK(bco_options.epsilon == 0.5);
-  CHECK_FALSE(bco_options.normalise);
+  CHECK_FALSE(bco_options.normalize);
   CHECK(bco_options.threads == 2);
   const auto bc = experiment("method: bc\nbc: {epochs: 4, batch_size: 64, lr: 0.001}\n");
   const auto& bc_options = bc.options<ilpo::methods::BcOptions>();

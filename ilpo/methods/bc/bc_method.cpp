@@ -13,7 +13,7 @@
 #include "ilpo/common/device.h"
 #include "ilpo/common/observation_tensor.h"
 #include "ilpo/common/seeding.h"
-#include "ilpo/methods/bc/module_checkpoint.h"
+#include "ilpo/methods/common/module_checkpoint.h"
 #include "ilpo/methods/observation_fit.h"
 #include "ilpo/seed_streams.h"
 
@@ -35,7 +35,7 @@ BcMethod::BcMethod(BcOptions options, envs::EnvSpec spec, data::TransitionSplit 
       val_accuracy_(std::numeric_limits<double>::quiet_NaN()) {
   validate(options_);
   if (spec_.num_actions < 1) throw InputError("bc: " + spec_.name + " has no actions");
-  check_observation_fit("bc", options_.net_kind, options_.normalise, spec_);
+  check_observation_fit("bc", options_.net_kind, options_.normalize, spec_);
   if (!has_actions(demos_.train) || !has_actions(demos_.validation))
     throw InputError("bc: the demonstrations carry no actions, which behavioural cloning needs");
   common::set_torch_threads(options_.threads);
@@ -54,7 +54,7 @@ void BcMethod::train_offline() {
   if (train.size() == 0) throw InputError("bc: no training demonstrations");
   const torch::Tensor states = train.states.to(device_, torch::kFloat32);
   const torch::Tensor actions = train.actions.to(device_, torch::kInt64);
-  if (options_.normalise) policy_->state_norm->fit(states);
+  if (options_.normalize) policy_->state_norm->fit(states);
 
   ClassifierTrainerOptions t;
   t.batch_size = options_.batch_size;

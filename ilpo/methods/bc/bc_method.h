@@ -15,7 +15,7 @@
 #include "ilpo/data/transitions.h"
 #include "ilpo/methods/bc/bc_options.h"
 #include "ilpo/methods/bc/bc_policy.h"
-#include "ilpo/methods/bc/classifier_trainer.h"
+#include "ilpo/methods/common/classifier_trainer.h"
 #include "ilpo/methods/method.h"
 
 namespace ilpo::methods {

@@ -18,7 +18,7 @@ struct BcOptions {
   common::AdamConfig adam{2e-4, 0.5, 0.999, 1e-8};
   /// Standardise states per dimension by the training demonstrations' mean and std (kept in the
   /// policy, so its checkpoint carries them).
-  bool normalise = true;
+  bool normalize = true;
 
   int threads = 1;  ///< LibTorch intra-op threads (process-wide setting)
   uint64_t seed = 0;

@@ -14,7 +14,7 @@ void register_bc_method(MethodRegistry& registry) {
       .add(
           "lr", [](O& o) -> double& { return o.adam.lr; },
           "BC: Adam learning rate (beta1 0.5, as ILPO's step 1)", 0, 1)
-      .add("normalize", &O::normalise,
+      .add("normalize", &O::normalize,
            "BC: standardise states by the demonstrations' mean and std");
 
   MethodRegistration r;

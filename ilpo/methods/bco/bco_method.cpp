@@ -10,7 +10,7 @@
 #include "ilpo/common/device.h"
 #include "ilpo/common/observation_tensor.h"
 #include "ilpo/common/seeding.h"
-#include "ilpo/methods/bc/module_checkpoint.h"
+#include "ilpo/methods/common/module_checkpoint.h"
 #include "ilpo/methods/observation_fit.h"
 #include "ilpo/seed_streams.h"
 
@@ -42,7 +42,7 @@ BcoMethod::BcoMethod(BcoOptions options, envs::EnvSpec spec, data::TransitionSpl
       val_label_agreement_(kNan) {
   validate(options_);
   if (spec_.num_actions < 1) throw InputError("bco: " + spec_.name + " has no actions");
-  check_observation_fit("bco", options_.net_kind, options_.normalise, spec_);
+  check_observation_fit("bco", options_.net_kind, options_.normalize, spec_);
   if (demonstrations.train.size() == 0) throw InputError("bco: no training demonstrations");
   common::set_torch_threads(options_.threads);
   common::seed_torch(options_.seed);
@@ -66,7 +66,7 @@ BcoMethod::BcoMethod(BcoOptions options, envs::EnvSpec spec, data::TransitionSpl
   policy_ = BcoPolicy(n);
   inverse_->to(device_);
   policy_->to(device_);
-  if (options_.normalise) {
+  if (options_.normalize) {
     inverse_->state_norm->fit(torch::cat({demo_states_, demo_next_states_}, 0));
     policy_->state_norm->fit(demo_states_);
   }

@@ -23,7 +23,7 @@
 #include "envs/env_spec.h"
 #include "envs/random.h"
 #include "ilpo/data/transitions.h"
-#include "ilpo/methods/bc/classifier_trainer.h"
+#include "ilpo/methods/common/classifier_trainer.h"
 #include "ilpo/methods/bco/bco_networks.h"
 #include "ilpo/methods/bco/bco_options.h"
 #include "ilpo/methods/bco/interaction_buffer.h"
@@ -34,7 +34,7 @@ namespace ilpo::methods {
 class BcoMethod : public Method {
  public:
   /// Seeds LibTorch with options.seed and builds both networks, sets the thread count, keeps the
-  /// demonstrations' states (fitting the standardisers on them when options.normalise). Throws
+  /// demonstrations' states (fitting the standardisers on them when options.normalize). Throws
   /// ilpo::InputError for bad options, an unreadable observation space or no demonstrations.
   BcoMethod(BcoOptions options, envs::EnvSpec spec, data::TransitionSplit demonstrations);
 

@@ -34,7 +34,7 @@ struct BcoOptions {
   double epsilon = 0.2;  ///< probability of a uniformly random action after phase 0
   /// Standardise states per dimension by the demonstrations' state mean and std (both networks;
   /// stored in them). Uses demonstration states only, never actions.
-  bool normalise = true;
+  bool normalize = true;
 
   int threads = 1;  ///< LibTorch intra-op threads (process-wide setting)
   uint64_t seed = 0;

@@ -22,7 +22,7 @@ void register_bco_method(MethodRegistry& registry) {
           "BCO: Adam learning rate of both networks", 0, 1)
       .add("epsilon", &O::epsilon, "BCO: probability of a random action after the random phase", 0,
            1)
-      .add("normalize", &O::normalise,
+      .add("normalize", &O::normalize,
            "BCO: standardise states by the demonstrations' state mean and std");
 
   MethodRegistration r;

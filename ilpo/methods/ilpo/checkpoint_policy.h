@@ -8,7 +8,7 @@
 #include <string>
 
 #include "envs/env_spec.h"
-#include "ilpo/checkpoint/ilpo_checkpoint.h"
+#include "ilpo/methods/ilpo/ilpo_checkpoint.h"
 #include "ilpo/methods/method.h"
 
 namespace ilpo::methods {

@@ -9,11 +9,11 @@
 #include <spdlog/spdlog.h>
 #include <torch/torch.h>
 
-#include "ilpo/checkpoint/ilpo_checkpoint.h"
 #include "ilpo/common/device.h"
 #include "ilpo/common/observation_tensor.h"
 #include "ilpo/common/seeding.h"
 #include "ilpo/data/image_batch_stream.h"
+#include "ilpo/methods/ilpo/ilpo_checkpoint.h"
 #include "ilpo/methods/ilpo/latent_labeling.h"
 #include "ilpo/methods/observation_fit.h"
 #include "ilpo/seed_streams.h"
@@ -67,7 +67,7 @@ IlpoMethod::IlpoMethod(IlpoOptions options, envs::EnvSpec spec,
   validate(options_);
   if (spec_.num_actions < 1) throw InputError("ilpo: " + spec_.name + " has no actions");
   images_ = spec_.observation_space.dtype == envs::ObsDtype::UInt8;
-  check_observation_fit("ilpo", options_.net_kind, options_.normalise, spec_);
+  check_observation_fit("ilpo", options_.net_kind, options_.normalize, spec_);
   if (options_.state_action_layer && options_.net_kind != nets::NetKind::Mlp)
     throw InputError("ilpo: state_action_layer is a layer of the mlp generator (ilpo.net: mlp)");
   options_.label_distance = resolve_label_distance(options_.label_distance, images_);
@@ -119,10 +119,10 @@ void IlpoMethod::train_offline() {
                        " for a different observation shape or |Z| than this run needs (" +
                        std::to_string(latents_) + " latents, " +
                        nets::to_string(options_.net_kind) + ")");
-    if (loaded.summary.normalise != options_.normalise)
-      throw InputError(options_.step1_checkpoint + ": step-1 model was trained with normalise=" +
-                       (loaded.summary.normalise ? "true" : "false") + ", options say " +
-                       (options_.normalise ? "true" : "false"));
+    if (loaded.summary.normalize != options_.normalize)
+      throw InputError(options_.step1_checkpoint + ": step-1 model was trained with normalize=" +
+                       (loaded.summary.normalize ? "true" : "false") + ", options say " +
+                       (options_.normalize ? "true" : "false"));
     model_ = loaded.model;
     step1_summary_ = loaded.summary;
     spdlog::info("ilpo: loaded step 1 from {} ({} epochs, val L_min {:.5f})",
@@ -146,7 +146,7 @@ Step1Summary IlpoMethod::train_step1(nets::LatentModel& model, uint64_t shuffle_
   s1.epochs = options_.step1_epochs;
   s1.batch_size = options_.step1_batch_size;
   s1.adam = options_.step1_adam;
-  s1.normalise = options_.normalise;
+  s1.normalize = options_.normalize;
   s1.seed = shuffle_seed;
   Step1Trainer trainer(model, s1);
   Step1Summary summary;
@@ -272,7 +272,7 @@ void IlpoMethod::stream_step1_from(std::string dataset_dir, std::vector<int64_t>
 }
 
 torch::Tensor IlpoMethod::greedy_actions(const torch::Tensor& raw_states) {
-  return greedy_ilpo_actions(*model_, *remap_, raw_states, options_.acting,
+  return greedy_ilpo_actions(*model_, *remap_, raw_states, options_.act,
                              memory_ ? &*memory_ : nullptr);
 }
 
@@ -392,7 +392,7 @@ void IlpoMethod::save_step1(const std::string& path) const {
 
 void IlpoMethod::save_step2(const std::string& path) const {
   require_trained("save_step2");
-  checkpoint::save_step2(path, model_, step1_summary_, remap_, learner_->updates(), options_.acting,
+  checkpoint::save_step2(path, model_, step1_summary_, remap_, learner_->updates(), options_.act,
                          memory_ ? &*memory_ : nullptr);
 }
 

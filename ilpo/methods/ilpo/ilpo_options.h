@@ -80,14 +80,14 @@ struct IlpoOptions {
   common::AdamConfig step1_adam{2e-4, 0.5, 0.999, 1e-8};
   /// Standardise states and Δ per dimension by the training set's mean/std before step 1. The
   /// statistics are stored in the model (and its checkpoint), so step 2 uses them too.
-  bool normalise = false;
+  bool normalize = false;
   /// Train step 1 this many times from different initial weights (and data orders) and keep the
   /// model with the lowest L_min + L_exp on the validation demonstrations: the step-1 objective
   /// on held-out data, which a latent policy collapsed onto one latent fails on L_exp. Restart 0
   /// is the single run's model. Needs validation demonstrations when > 1.
   int step1_restarts = 1;
   /// Non-empty: train_offline() loads this step-1 checkpoint instead of training. Its |Z| and
-  /// normalisation must agree with latent_actions (when set) and normalise; the step-1 training
+  /// normalisation must agree with latent_actions (when set) and normalize; the step-1 training
   /// fields above are then not used (the checkpoint records the ones it was trained with).
   std::string step1_checkpoint;
   /// Train step 1 once (the first seed) and load it for every later seed's step 2. The runner
@@ -125,7 +125,7 @@ struct IlpoOptions {
   /// it assumes the environment can be restarted at will.
   bool reset_on_misfit = false;
   /// The greedy action, while learning (the 1 - ε part) and when evaluated; saved with step 2.
-  LatentActing acting = LatentActing::ArgmaxLatent;
+  LatentActing act = LatentActing::ArgmaxLatent;
 
   // --- runtime
   int threads = 1;  ///< LibTorch intra-op threads (process-wide setting)

@@ -4,8 +4,8 @@
 #include <algorithm>
 
 #include "envs/input_error.h"
-#include "ilpo/checkpoint/ilpo_checkpoint.h"
 #include "ilpo/ensemble/train_step1_ensemble.h"
+#include "ilpo/methods/ilpo/ilpo_checkpoint.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
 #include "ilpo/methods/registration_helpers.h"
 
@@ -35,7 +35,7 @@ OptionBinder<IlpoOptions> ilpo_keys() {
       .add(
           "beta1", [](O& o) -> double& { return o.step1_adam.beta1; }, "step-1 Adam beta1", 0,
           0.999999)
-      .add("normalize", &O::normalise,
+      .add("normalize", &O::normalize,
            "standardise states and deltas by the dataset's statistics in step 1")
       .add("step1_restarts", &O::step1_restarts,
            "train step 1 this many times from different initial weights and keep the model with "
@@ -66,7 +66,7 @@ OptionBinder<IlpoOptions> ilpo_keys() {
       .add("reset_on_misfit", &O::reset_on_misfit,
            "step 2 with ilpo.outcome_memory: end the training episode after a transition that did "
            "not fit the latent policy at a state with actions still untried (resets are free)")
-      .choice("act", &O::acting,
+      .choice("act", &O::act,
               {{"argmax_latent", LatentActing::ArgmaxLatent}, {"marginal", LatentActing::Marginal}},
               "greedy action: argmax_latent (the remap's best action for the likeliest latent) or "
               "marginal (the best action of sum_z pi(z|s) remap(a|z,s))")

@@ -28,7 +28,7 @@ struct Step1Summary {
   int64_t steps = 0;
   int64_t batch_size = 0;
   common::AdamConfig adam;
-  bool normalise = false;
+  bool normalize = false;
   uint64_t seed = 0;
   double l_min = std::numeric_limits<double>::quiet_NaN();  ///< last epoch's means
   double l_exp = std::numeric_limits<double>::quiet_NaN();

@@ -161,7 +161,7 @@ Step1Summary Step1Trainer::fit(const data::Transitions& train, const data::Trans
   if (n < batch)
     throw InputError("step 1: " + std::to_string(n) +
                      " training transitions, fewer than one batch (" + std::to_string(batch) + ")");
-  if (options_.normalise) {
+  if (options_.normalize) {
     torch::NoGradGuard no_grad;
     model_->fit_normalization(train.states, train.next_states - train.states);
   }
@@ -236,7 +236,7 @@ Step1Summary Step1Trainer::finish(const ModelBatch& val) {
   summary.steps = steps_;
   summary.batch_size = options_.batch_size;
   summary.adam = options_.adam;
-  summary.normalise = options_.normalise;
+  summary.normalize = options_.normalize;
   summary.seed = options_.seed;
   if (!history_.empty()) {
     summary.l_min = history_.back().l_min;
@@ -254,9 +254,9 @@ Step1Summary Step1Trainer::finish(const ModelBatch& val) {
 
 Step1Summary Step1Trainer::fit(data::ImageBatchStream& stream, const data::Transitions& validation,
                                const Step1EpochCallback& on_epoch) {
-  if (options_.normalise)
+  if (options_.normalize)
     throw InputError(
-        "step 1: normalise is not supported when streaming images (they are "
+        "step 1: normalize is not supported when streaming images (they are "
         "already scaled to [0, 1])");
   if (stream.batches_per_epoch() < 1)
     throw InputError("step 1: " + std::to_string(stream.transitions()) +

@@ -26,7 +26,7 @@ struct Step1Options {
   int64_t batch_size = 32;
   common::AdamConfig adam{2e-4, 0.5, 0.999, 1e-8};
   /// Fit the model's standardisers to the training states and deltas before training.
-  bool normalise = false;
+  bool normalize = false;
   uint64_t seed = 0;               ///< the shuffling stream
   int64_t eval_batch_size = 4096;  ///< rows per forward pass when evaluating (memory, not results)
   /// Train MLP models on the CPU with MlpStep1Kernel's hand-written pass instead of autograd:

@@ -12,7 +12,7 @@
 #include "ilpo/common/device.h"
 #include "ilpo/common/observation_tensor.h"
 #include "ilpo/common/seeding.h"
-#include "ilpo/methods/bc/module_checkpoint.h"
+#include "ilpo/methods/common/module_checkpoint.h"
 #include "ilpo/methods/divergence.h"
 #include "ilpo/methods/observation_fit.h"
 #include "ilpo/seed_streams.h"
@@ -44,7 +44,7 @@ LapoMethod::LapoMethod(LapoOptions options, envs::EnvSpec spec,
       summary_{kLapoNan, kLapoNan, kLapoNan, kLapoNan, kLapoNan, kLapoNan, kLapoNan} {
   validate(options_);
   if (spec_.num_actions < 1) throw InputError("lapo: " + spec_.name + " has no actions");
-  check_observation_fit("lapo", options_.net_kind, options_.normalise, spec_);
+  check_observation_fit("lapo", options_.net_kind, options_.normalize, spec_);
   state_dim_ = lapo_state_dim(spec_);
   if (demonstrations.train.size() == 0) throw InputError("lapo: no training demonstrations");
   common::set_torch_threads(options_.threads);
@@ -88,7 +88,7 @@ LapoMethod::LapoMethod(LapoOptions options, envs::EnvSpec spec,
   forward_->to(device_);
   policy_->to(device_);
   decoder_->to(device_);
-  if (options_.normalise) {
+  if (options_.normalize) {
     const torch::Tensor all = torch::cat({demo_states_, demo_next_states_}, 0);
     inverse_->state_norm->fit(all);
     forward_->state_norm->fit(demo_states_);

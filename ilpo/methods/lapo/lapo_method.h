@@ -46,7 +46,7 @@ struct LapoOfflineSummary {
 class LapoMethod : public Method {
  public:
   /// Seeds LibTorch with options.seed and builds the networks, sets the thread count, keeps the
-  /// demonstrations' states (fitting the standardisers on them when options.normalise). Throws
+  /// demonstrations' states (fitting the standardisers on them when options.normalize). Throws
   /// ilpo::InputError for bad options, an observation space the networks cannot read or no
   /// demonstrations.
   LapoMethod(LapoOptions options, envs::EnvSpec spec, data::TransitionSplit demonstrations);

@@ -1,6 +1,6 @@
 #include "ilpo/methods/lapo/lapo_options.h"
 
-#include "ilpo/methods/bc/option_checks.h"
+#include "ilpo/methods/common/option_checks.h"
 
 namespace ilpo::methods {
 

@@ -76,7 +76,7 @@ struct LapoOptions {
   /// Standardise states per dimension by the demonstrations' state mean and std, and the forward
   /// model's target s' - s by the demonstrations' change statistics. Uses demonstration states
   /// only, never actions.
-  bool normalise = true;
+  bool normalize = true;
   double leak = 0.2;  ///< negative slope of the leaky ReLUs (this project's networks: 0.2)
 
   int threads = 1;  ///< LibTorch intra-op threads (process-wide setting)

@@ -43,7 +43,7 @@ void register_lapo_method(MethodRegistry& registry) {
           "LAPO: online decoder Adam learning rate", 0, 1)
       .add("decoder_updates", &O::decoder_updates, "LAPO: decoder steps per interaction", 0, 1e6)
       .add("epsilon", &O::epsilon, "LAPO: probability of a random action online", 0, 1)
-      .add("normalize", &O::normalise,
+      .add("normalize", &O::normalize,
            "LAPO: standardise states (and the forward model's s' - s) by demonstration statistics");
 
   MethodRegistration r;

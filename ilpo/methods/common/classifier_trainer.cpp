@@ -1,4 +1,4 @@
-#include "ilpo/methods/bc/classifier_trainer.h"
+#include "ilpo/methods/common/classifier_trainer.h"
 
 #include <algorithm>
 #include <cmath>

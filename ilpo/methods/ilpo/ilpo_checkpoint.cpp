@@ -1,4 +1,4 @@
-#include "ilpo/checkpoint/ilpo_checkpoint.h"
+#include "ilpo/methods/ilpo/ilpo_checkpoint.h"
 
 #include <filesystem>
 #include <initializer_list>
@@ -244,7 +244,7 @@ OutputArchive write_summary(const methods::Step1Summary& s) {
   a.write("beta1", s.adam.beta1);
   a.write("beta2", s.adam.beta2);
   a.write("eps", s.adam.eps);
-  a.write("normalise", s.normalise);
+  a.write("normalize", s.normalize);
   a.write("seed", static_cast<int64_t>(s.seed));  // bit pattern kept; cast back on reading
   a.write("l_min", s.l_min);
   a.write("l_exp", s.l_exp);
@@ -264,7 +264,7 @@ methods::Step1Summary read_summary(Reader r) {
   s.adam.beta1 = r.real("beta1");
   s.adam.beta2 = r.real("beta2");
   s.adam.eps = r.real("eps");
-  s.normalise = r.boolean("normalise");
+  s.normalize = r.boolean("normalize");
   s.seed = static_cast<uint64_t>(r.integer("seed"));
   s.l_min = r.real("l_min");
   s.l_exp = r.real("l_exp");

@@ -1,4 +1,4 @@
-#include "ilpo/methods/bc/module_checkpoint.h"
+#include "ilpo/methods/common/module_checkpoint.h"
 
 #include <torch/torch.h>
 

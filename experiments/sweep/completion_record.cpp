@@ -1,4 +1,4 @@
-#include "experiments/sweep/run_record.h"
+#include "experiments/sweep/completion_record.h"
 
 #include <algorithm>
 #include <cctype>
@@ -14,12 +14,12 @@
 
 namespace ilpo::sweep {
 
-std::optional<RunRecord> read_record(const std::string& run_dir) {
+std::optional<CompletionRecord> read_completion_record(const std::string& run_dir) {
   std::ifstream in(std::filesystem::path(run_dir) / kRecordFile);
   if (!in) return std::nullopt;
   try {
     const nlohmann::json j = nlohmann::json::parse(in);
-    RunRecord r;
+    CompletionRecord r;
     r.id = j.at("id").get<std::string>();
     r.index = j.at("index").get<size_t>();
     r.status = j.at("status").get<std::string>();
@@ -35,7 +35,7 @@ std::optional<RunRecord> read_record(const std::string& run_dir) {
   }
 }
 
-void write_record(const std::string& run_dir, const RunRecord& r) {
+void write_completion_record(const std::string& run_dir, const CompletionRecord& r) {
   nlohmann::json j;
   j["id"] = r.id;
   j["index"] = r.index;

@@ -1,5 +1,5 @@
 #pragma once
-/// Range checks shared by the BC and BCO option validators.
+/// Range checks shared by the methods' option validators.
 
 #include <string>
 

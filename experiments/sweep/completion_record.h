@@ -1,15 +1,16 @@
 #pragma once
-/// The completion record of one sweep run, `runs/<id>/sweep_run.json`, written atomically by the
-/// sweep after the run's process exits. A run is finished exactly when its record says "ok": the
-/// record is written only after the process has exited 0, so a run killed midway never has one
-/// and its partial results are never merged.
+/// The completion record of one sweep run, `runs/<id>/sweep_run.json` (not the run's own
+/// run.json, runner::RunRecord), written atomically by the sweep after the run's process exits.
+/// A run is finished exactly when its record says "ok": the record is written only after the
+/// process has exited 0, so a run killed midway never has one and its partial results are never
+/// merged.
 
 #include <optional>
 #include <string>
 
 namespace ilpo::sweep {
 
-struct RunRecord {
+struct CompletionRecord {
   std::string id;
   size_t index = 0;
   std::string status;  ///< "ok" or "failed"
@@ -24,8 +25,8 @@ struct RunRecord {
 };
 
 /// The record in `run_dir`, or nullopt when there is none (or it cannot be read).
-std::optional<RunRecord> read_record(const std::string& run_dir);
-void write_record(const std::string& run_dir, const RunRecord& record);
+std::optional<CompletionRecord> read_completion_record(const std::string& run_dir);
+void write_completion_record(const std::string& run_dir, const CompletionRecord& record);
 
 /// The last line of `log_path` that mentions an error, else its last non-empty line.
 std::string last_error_line(const std::string& log_path);
