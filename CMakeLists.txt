@@ -24,6 +24,7 @@ if(ILPO_UNITY_BUILD)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(Dependencies)
 include(Warnings)
 include(Sanitizers)
@@ -31,7 +32,10 @@ include(Sanitizers)
 # ilpo_envs: environments and experts. No LibTorch anywhere in it (fast to build, easy to reuse).
 file(GLOB_RECURSE ILPO_ENVS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/envs/*.cpp)
 add_library(ilpo_envs STATIC ${ILPO_ENVS_SOURCES})
-target_include_directories(ilpo_envs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Headers are included by their path from the repository root ("envs/registry.h"); installed,
+# that root is include/ilpo/ (see the install rules below).
+target_include_directories(ilpo_envs PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ilpo>)
 target_link_libraries(ilpo_envs PUBLIC Threads::Threads PRIVATE opencv_core opencv_imgproc)
 ilpo_set_warnings(ilpo_envs)
 
@@ -53,8 +57,12 @@ add_library(ilpo_core STATIC ${ILPO_CORE_SOURCES} ${ILPO_DATA_TENSOR_SOURCES})
 # libblas.so is the alternative setup.sh points at OpenBLAS, the BLAS LibTorch itself calls.
 find_path(ILPO_CBLAS_INCLUDE_DIR cblas.h PATH_SUFFIXES x86_64-linux-gnu openblas REQUIRED)
 find_library(ILPO_CBLAS_LIBRARY NAMES cblas blas openblas REQUIRED)
+# Wrapped in a target so that the installed config (cmake/ilpoConfig.cmake.in) can point it at
+# the CBLAS found where ilpo is used rather than at this machine's path.
+add_library(ilpo_cblas INTERFACE)
+target_link_libraries(ilpo_cblas INTERFACE ${ILPO_CBLAS_LIBRARY})
 target_link_libraries(ilpo_core PUBLIC ilpo_data ilpo_envs ${TORCH_LIBRARIES} spdlog::spdlog ZLIB::ZLIB
-  PRIVATE ${ILPO_CBLAS_LIBRARY})
+  PRIVATE ilpo_cblas)
 target_include_directories(ilpo_core PRIVATE ${ILPO_CBLAS_INCLUDE_DIR})
 target_precompile_headers(ilpo_core PRIVATE <torch/torch.h>)
 # Only version.cpp sees the version, so the precompiled header stays valid for other targets.
@@ -75,6 +83,33 @@ ilpo_set_warnings(ilpo_experiments)
 add_executable(ilpo experiments/main.cpp)
 target_link_libraries(ilpo PRIVATE ilpo_experiments)
 ilpo_set_warnings(ilpo)
+
+# Installation: the four static libraries and the `ilpo` executable, exported as ilpo::<target>,
+# and the headers under include/ilpo/, so that a program of one's own can register environments,
+# experts and methods and build against an installed ilpo with find_package(ilpo)
+# (examples/custom_method, docs/extending.md). ilpo_hdf5 and ilpo_cblas are exported too: static
+# libraries link them privately, and a static library's private links reach whoever links it;
+# the config re-points them at the HDF5 and CBLAS found where ilpo is used. The
+# precompiled header and unity batches are private build settings and stay out of the export.
+include(CMakePackageConfigHelpers)
+set(ILPO_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/ilpo)
+install(TARGETS ilpo_envs ilpo_data ilpo_core ilpo_experiments ilpo_hdf5 ilpo_cblas ilpo
+        EXPORT ilpoTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY envs ilpo experiments
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ilpo
+        FILES_MATCHING PATTERN "*.h")
+install(EXPORT ilpoTargets NAMESPACE ilpo:: DESTINATION ${ILPO_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/ilpoConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/ilpoConfig.cmake
+                              INSTALL_DESTINATION ${ILPO_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ilpoConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ilpoConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/ilpoConfigVersion.cmake
+        DESTINATION ${ILPO_INSTALL_CMAKEDIR})
 
 if(ILPO_BUILD_TESTS)
   enable_testing()

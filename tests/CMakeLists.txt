@@ -62,6 +62,22 @@ if(TARGET ilpo)
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
 
+# The install, as a researcher's own program uses it (tests/install/custom_method_test.sh):
+# `cmake --install` into a temporary prefix, examples/custom_method built against it with
+# find_package(ilpo), and its my_ilpo run with the example's environment, expert and method.
+if(TARGET ilpo)
+  set(_ilpo_example_flags "")
+  if(ILPO_SANITIZE)
+    set(_ilpo_example_flags "-fsanitize=address,undefined")
+  endif()
+  add_test(NAME install_custom_method
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/custom_method_test.sh
+                   ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_GENERATOR} ${CMAKE_CXX_COMPILER} ${CMAKE_C_COMPILER}
+                   "${_ilpo_example_flags}")
+  set_tests_properties(install_custom_method PROPERTIES TIMEOUT 900 LABELS install)
+endif()
+
 # CTest splits a test name at ';' (a CMake list), and each half then matches no Catch test and
 # passes without running anything: a name with ';' is refused here instead.
 set(_ilpo_suites)
