@@ -45,13 +45,13 @@ void LineWalkEnv::load_state_vector(const std::vector<double>& state) {
 }
 
 void register_line_walk(ilpo::envs::EnvRegistry& registry) {
-  registry.add({kName,
+  registry.add({LineWalkEnv::kName,
                 "a point walking left or right on [-1, 1] to reach +1; -1 per step",
                 {{"step_size", "0.1", "distance of one step (0 .. 1]"}},
                 [](const ilpo::envs::ParamReader& params) {
                   const double step_size = params.get_double("step_size");
                   if (!(step_size > 0.0 && step_size <= 1.0))
-                    throw ilpo::InputError(std::string(kName) + ": step_size " +
+                    throw ilpo::InputError(std::string(LineWalkEnv::kName) + ": step_size " +
                                            std::to_string(step_size) + " is not in (0, 1]");
                   return std::make_unique<LineWalkEnv>(
                       step_size,
