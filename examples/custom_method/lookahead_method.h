@@ -20,7 +20,7 @@ enum class Distance { Euclidean, Manhattan };
 
 /// The config section `lookahead`; each field's value here is its key's default.
 struct LookaheadOptions {
-  int neighbours = 3;                       ///< lookahead.neighbours
+  int neighbours = 10;                      ///< lookahead.neighbours
   Distance distance = Distance::Euclidean;  ///< lookahead.distance
 };
 

@@ -71,13 +71,13 @@ echo "my_ilpo run took $((SECONDS - t)) s"
 curves=$tmp/out/curves.csv
 [ -f "$curves" ] || fail "no $curves"
 # Two seeds, evaluated at interactions 0, 50 and 100; the lookahead walks straight to the goal
-# (about 15 steps from an average start, return about -15; a random walk mostly hits the
-# 50-step limit), so every evaluation's mean return must beat -25.
+# (about 15 steps from an average start, return about -15; random actions score about -49,
+# mostly the 50-step limit), so every evaluation's mean return must beat -20, the solved mark.
 awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
          $col["env"] == "LineWalk-v0" && $col["method"] == "lookahead" {
-           ++rows; if ($col["return_mean"] <= -25) bad = bad " " $col["return_mean"] }
+           ++rows; if ($col["return_mean"] <= -20) bad = bad " " $col["return_mean"] }
          END { if (rows != 6) { print "expected 6 lookahead rows, found " rows; exit 1 }
-               if (bad != "") { print "mean returns at or below -25:" bad; exit 1 } }' \
+               if (bad != "") { print "mean returns at or below -20:" bad; exit 1 } }' \
   "$curves" || { cat "$curves"; fail "curves.csv"; }
 echo "curves.csv: $(($(wc -l <"$curves") - 1)) rows of LineWalk-v0 / lookahead"
 echo "passed in $((SECONDS - start)) s"
