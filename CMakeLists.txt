@@ -61,7 +61,11 @@ find_library(ILPO_CBLAS_LIBRARY NAMES cblas blas openblas REQUIRED)
 # the CBLAS found where ilpo is used rather than at this machine's path.
 add_library(ilpo_cblas INTERFACE)
 target_link_libraries(ilpo_cblas INTERFACE ${ILPO_CBLAS_LIBRARY})
-target_link_libraries(ilpo_core PUBLIC ilpo_data ilpo_envs ${TORCH_LIBRARIES} spdlog::spdlog ZLIB::ZLIB
+# LibTorch's config gives a list (targets and a library path); wrapped the same way, for the
+# same reason.
+add_library(ilpo_torch INTERFACE)
+target_link_libraries(ilpo_torch INTERFACE ${TORCH_LIBRARIES})
+target_link_libraries(ilpo_core PUBLIC ilpo_data ilpo_envs ilpo_torch spdlog::spdlog ZLIB::ZLIB
   PRIVATE ilpo_cblas)
 target_include_directories(ilpo_core PRIVATE ${ILPO_CBLAS_INCLUDE_DIR})
 target_precompile_headers(ilpo_core PRIVATE <torch/torch.h>)
@@ -87,13 +91,14 @@ ilpo_set_warnings(ilpo)
 # Installation: the four static libraries and the `ilpo` executable, exported as ilpo::<target>,
 # and the headers under include/ilpo/, so that a program of one's own can register environments,
 # experts and methods and build against an installed ilpo with find_package(ilpo)
-# (examples/custom_method, docs/extending.md). ilpo_hdf5 and ilpo_cblas are exported too: static
-# libraries link them privately, and a static library's private links reach whoever links it;
-# the config re-points them at the HDF5 and CBLAS found where ilpo is used. The
+# (examples/custom_method, docs/extending.md). ilpo_hdf5, ilpo_cblas and ilpo_torch are exported
+# too (static libraries' private links reach whoever links them); the config re-points them at
+# the HDF5, CBLAS and LibTorch found where ilpo is used. The
 # precompiled header and unity batches are private build settings and stay out of the export.
 include(CMakePackageConfigHelpers)
 set(ILPO_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/ilpo)
-install(TARGETS ilpo_envs ilpo_data ilpo_core ilpo_experiments ilpo_hdf5 ilpo_cblas ilpo
+install(TARGETS ilpo_envs ilpo_data ilpo_core ilpo_experiments ilpo_hdf5 ilpo_cblas ilpo_torch
+        ilpo
         EXPORT ilpoTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
