@@ -2,7 +2,7 @@
 # Proves that ilpo can be extended without editing its sources: installs the current build into a
 # temporary prefix, builds examples/custom_method against it with find_package(ilpo), and runs
 # the resulting my_ilpo (its environment, expert and method registered out of tree) through
-# `envs list`, `methods list` and `run`.
+# `envs list`, `methods list`, `run` and `sweep`.
 #
 # Usage (tests/CMakeLists.txt): custom_method_test.sh CMAKE BUILD_DIR SOURCE_DIR GENERATOR
 #                                                     CXX_COMPILER C_COMPILER [EXTRA_FLAGS]
@@ -80,4 +80,20 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
                if (bad != "") { print "mean returns at or below -20:" bad; exit 1 } }' \
   "$curves" || { cat "$curves"; fail "curves.csv"; }
 echo "curves.csv: $(($(wc -l <"$curves") - 1)) rows of LineWalk-v0 / lookahead"
+
+# A sweep's runs are processes of the same binary (/proc/self/exe): they see the registrations.
+cat >"$tmp/sweep.yaml" <<YAML
+base: $src/examples/custom_method/line_walk.yaml
+sweep:
+  seeds: 1
+  grid:
+    lookahead.neighbours: [1, 20]
+YAML
+t=$SECONDS
+(cd "$tmp" && logged sweep "$my_ilpo" sweep "$tmp/sweep.yaml" --jobs 2 --out "$tmp/sweep")
+echo "my_ilpo sweep took $((SECONDS - t)) s"
+awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+         $col["method"] == "lookahead" { seen[$col["lookahead.neighbours"]]++ }
+         END { if (seen[1] != 3 || seen[20] != 3) { print "expected 3 rows each of neighbours 1 and 20"; exit 1 } }' \
+  "$tmp/sweep/curves.csv" || { cat "$tmp/sweep/curves.csv"; fail "the sweep's curves.csv"; }
 echo "passed in $((SECONDS - start)) s"
