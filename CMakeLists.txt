@@ -93,8 +93,8 @@ ilpo_set_warnings(ilpo)
 # experts and methods and build against an installed ilpo with find_package(ilpo)
 # (examples/custom_method, docs/extending.md). ilpo_hdf5, ilpo_cblas and ilpo_torch are exported
 # too (static libraries' private links reach whoever links them); the config re-points them at
-# the HDF5, CBLAS and LibTorch found where ilpo is used. The
-# precompiled header and unity batches are private build settings and stay out of the export.
+# the HDF5, CBLAS and LibTorch found where ilpo is used. The precompiled header and the unity
+# batches are private build settings and stay out of the export.
 include(CMakePackageConfigHelpers)
 set(ILPO_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/ilpo)
 install(TARGETS ilpo_envs ilpo_data ilpo_core ilpo_experiments ilpo_hdf5 ilpo_cblas ilpo_torch
