@@ -29,8 +29,10 @@ include(Dependencies)
 include(Warnings)
 include(Sanitizers)
 
-# ilpo_envs: environments and experts. No LibTorch anywhere in it (fast to build, easy to reuse).
-file(GLOB_RECURSE ILPO_ENVS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/envs/*.cpp)
+# ilpo_envs: environments and experts, with base/ below them (the input-error type and atomic
+# file writing every layer uses). No LibTorch anywhere in it (fast to build, easy to reuse).
+file(GLOB_RECURSE ILPO_ENVS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/base/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/envs/*.cpp)
 add_library(ilpo_envs STATIC ${ILPO_ENVS_SOURCES})
 # Headers are included by their path from the repository root ("envs/registry.h"); installed,
 # that root is include/ilpo/ (see the install rules below).
@@ -103,7 +105,7 @@ install(TARGETS ilpo_envs ilpo_data ilpo_core ilpo_experiments ilpo_hdf5 ilpo_cb
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY envs ilpo experiments
+install(DIRECTORY base envs ilpo experiments
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ilpo
         FILES_MATCHING PATTERN "*.h")
 install(EXPORT ilpoTargets NAMESPACE ilpo:: DESTINATION ${ILPO_INSTALL_CMAKEDIR})

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <vector>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 
 namespace ilpo::envs {
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 
 namespace ilpo::envs {
 

@@ -5,7 +5,7 @@
 #include <queue>
 #include <unordered_set>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 
 namespace ilpo::envs {
 

@@ -3,7 +3,7 @@
 #include "envs/experts/coinrun_planner.h"
 #include "envs/experts/expert.h"
 #include "envs/experts/scripted_experts.h"
-#include "envs/input_error.h"
+#include "base/input_error.h"
 
 namespace ilpo::envs {
 

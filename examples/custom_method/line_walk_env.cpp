@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 
 namespace line_walk {
 

@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "ilpo/methods/method_registry.h"
 #include "lookahead_method.h"
 #include "plugins.h"

@@ -14,14 +14,14 @@
 #include <torch/torch.h>
 #include <nlohmann/json.hpp>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "envs/random.h"
 #include "envs/registry.h"
 #include "envs/vector_env.h"
 #include "experiments/cli/bench_subcommands.h"
 #include "ilpo/common/build_info.h"
 #include "ilpo/common/seeding.h"
-#include "ilpo/data/atomic_file.h"
+#include "base/atomic_file.h"
 #include "ilpo/ensemble/ensemble_benchmark.h"
 #include "ilpo/eval/greedy_eval.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
@@ -279,7 +279,7 @@ void write_records(const std::string& path, const std::vector<Record>& records) 
                     {"value", r.value},
                     {"unit", r.unit},
                     {"threads", r.threads}});
-  data::write_file_atomically(path, list.dump(2) + "\n");
+  ilpo::write_file_atomically(path, list.dump(2) + "\n");
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 
 namespace ilpo::cli {
 

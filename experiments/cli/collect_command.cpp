@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "envs/env_params.h"
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "experiments/cli/cli_checks.h"
 #include "experiments/runner/run_record.h"
 #include "ilpo/data/collect.h"

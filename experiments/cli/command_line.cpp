@@ -3,7 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "experiments/cli/commands.h"
 #include "ilpo/methods/divergence.h"
 

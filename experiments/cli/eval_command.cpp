@@ -1,7 +1,7 @@
 // `ilpo eval CHECKPOINT --env NAME --episodes N`: greedy episodes of a saved ILPO policy.
 #include <cstdio>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "envs/registry.h"
 #include "experiments/cli/checkpoint_path.h"
 #include "experiments/cli/cli_checks.h"

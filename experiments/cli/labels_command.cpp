@@ -12,7 +12,7 @@
 
 #include <torch/torch.h>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "envs/registry.h"
 #include "experiments/cli/checkpoint_path.h"
 #include "experiments/cli/cli_checks.h"

@@ -14,11 +14,11 @@
 #include <torch/torch.h>
 
 #include "envs/env_spec.h"
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "experiments/cli/checkpoint_path.h"
 #include "experiments/cli/cli_checks.h"
 #include "experiments/cli/commands.h"
-#include "ilpo/data/atomic_file.h"
+#include "base/atomic_file.h"
 #include "ilpo/data/image_subset.h"
 #include "ilpo/methods/ilpo/ilpo_checkpoint.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
@@ -124,7 +124,7 @@ void run_predictions(const PredictionsArgs& args) {
   }
   std::vector<uchar> png;
   if (!cv::imencode(".png", canvas, png)) throw InputError("predictions: cannot encode the PNG");
-  data::write_file_atomically(args.out, std::string(png.begin(), png.end()));
+  ilpo::write_file_atomically(args.out, std::string(png.begin(), png.end()));
   std::printf("wrote %s: %lld transitions x (s, s', %lld latent predictions)\n", args.out.c_str(),
               static_cast<long long>(n), static_cast<long long>(z));
 }

@@ -13,7 +13,7 @@
 
 #include "envs/env_params.h"
 #include "envs/experts/expert.h"
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "envs/random.h"
 #include "envs/registry.h"
 #include "experiments/cli/checkpoint_path.h"

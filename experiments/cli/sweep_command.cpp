@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "experiments/cli/cli_checks.h"
 #include "experiments/cli/commands.h"
 #include "experiments/runner/interrupt.h"

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <system_error>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 
 namespace ilpo::config {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "envs/experts/expert.h"
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "envs/registry.h"
 #include "ilpo/common/device.h"
 

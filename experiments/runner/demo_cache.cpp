@@ -9,7 +9,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "experiments/runner/interrupt.h"
 #include "experiments/runner/run_record.h"
 #include "ilpo/data/collect.h"

@@ -15,7 +15,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "envs/random.h"
 #include "envs/registry.h"
 #include "experiments/runner/interrupt.h"
@@ -25,7 +25,7 @@
 #include "experiments/runner/run_demonstrations.h"
 #include "experiments/runner/run_record.h"
 #include "ilpo/common/allocation_policy.h"
-#include "ilpo/data/atomic_file.h"
+#include "base/atomic_file.h"
 #include "ilpo/data/file_lock.h"
 #include "ilpo/eval/greedy_eval.h"
 #include "ilpo/methods/divergence.h"
@@ -368,10 +368,10 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
   const data::FileLock lock = data::FileLock::try_acquire(lock_path);
   if (!lock.held()) throw InputError(busy);
   const std::string record_path = (fs::path(out_dir) / "run.json").string();
-  data::write_file_atomically((fs::path(out_dir) / "config.yaml").string(), resolved_yaml);
+  ilpo::write_file_atomically((fs::path(out_dir) / "config.yaml").string(), resolved_yaml);
   record.step1_saved_seeds = resume.trusted_step1;
   record.finished_seeds = resume.finished;
-  data::write_file_atomically(record_path, to_json(record));
+  ilpo::write_file_atomically(record_path, to_json(record));
 
   // From here on every way out leaves run.json saying how the run ended.
   auto finish_record = [&](const std::string& status, const std::string& reason) {
@@ -379,12 +379,12 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
     record.reason = reason;
     record.ended = utc_now_iso8601();
     try {
-      data::write_file_atomically(record_path, to_json(record));
+      ilpo::write_file_atomically(record_path, to_json(record));
     } catch (const std::exception& e) {
       // On a full disk the temporary copy has no room, but rewriting the old record in place
       // reuses its blocks; a reader that finds it cut off treats the run as unfinished.
       try {
-        data::write_file_checked(record_path, to_json(record));
+        ilpo::write_file_checked(record_path, to_json(record));
       } catch (const std::exception&) {
         // Reported, but the original error is the one that explains the run's end.
         spdlog::error("{}", e.what());
@@ -421,7 +421,7 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
             resume.trusted_step1.push_back(seed);
             record.step1_saved_seeds.push_back(seed);
           });
-      data::write_file_atomically(record_path, to_json(record));
+      ilpo::write_file_atomically(record_path, to_json(record));
     }
 
     const std::string curves_path = (fs::path(out_dir) / "curves.csv").string();
@@ -453,22 +453,22 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
         if (fs::is_regular_file(offline_file(config, out_dir, seed)) &&
             !contains(record.step1_saved_seeds, seed)) {
           record.step1_saved_seeds.push_back(seed);
-          data::write_file_atomically(record_path, to_json(record));
+          ilpo::write_file_atomically(record_path, to_json(record));
         }
       };
       hooks.rows_changed = [&](const std::vector<CurveRow>& rows) {
-        data::write_file_atomically(curves_path, to_csv(rows));
+        ilpo::write_file_atomically(curves_path, to_csv(rows));
       };
       const auto rows = run_one_seed(config, make, demos, seed, out_dir, result.rows, hooks);
       result.summaries.push_back(summarize(rows, result.expert_return, result.random_return));
       spdlog::info("{}", describe(result.summaries.back()));
-      data::write_file_atomically(summary_path, to_csv(result.summaries));
+      ilpo::write_file_atomically(summary_path, to_csv(result.summaries));
       record.finished_seeds.push_back(seed);
-      data::write_file_atomically(record_path, to_json(record));
+      ilpo::write_file_atomically(record_path, to_json(record));
     }
     // A run whose every seed was taken over still gets complete files.
-    data::write_file_atomically(curves_path, to_csv(result.rows));
-    data::write_file_atomically(summary_path, to_csv(result.summaries));
+    ilpo::write_file_atomically(curves_path, to_csv(result.rows));
+    ilpo::write_file_atomically(summary_path, to_csv(result.summaries));
   } catch (const Interrupted& e) {
     finish_record("interrupted", std::string(e.what()) + " during " + stage +
                                      "; run the same command again to resume");
@@ -483,7 +483,7 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
   // Unlike the error paths above, a finished run whose record cannot be written is a failure.
   record.status = "finished";
   record.ended = utc_now_iso8601();
-  data::write_file_atomically(record_path, to_json(record));
+  ilpo::write_file_atomically(record_path, to_json(record));
   return result;
 }
 

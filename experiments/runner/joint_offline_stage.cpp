@@ -6,7 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "experiments/runner/interrupt.h"
 #include "ilpo/common/device.h"
 

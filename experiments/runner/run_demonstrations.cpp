@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "envs/registry.h"
 #include "experiments/runner/demo_cache.h"
 #include "ilpo/data/demo_dataset.h"

@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "ilpo/common/build_info.h"
 #include "ilpo/common/device.h"
 #include "ilpo/version.h"

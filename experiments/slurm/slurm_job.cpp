@@ -12,8 +12,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "envs/input_error.h"
-#include "ilpo/data/atomic_file.h"
+#include "base/input_error.h"
+#include "base/atomic_file.h"
 
 namespace ilpo::slurm {
 
@@ -178,8 +178,8 @@ Submission write_and_submit(const SweepJob& job, const SlurmOptions& options) {
                    options.submit ? cluster_max_array_size() : kDefaultMaxArraySize);
   submission.prepare_script_path = (slurm_dir / "prepare.sbatch").string();
   submission.array_script_path = (slurm_dir / "sweep.sbatch").string();
-  data::write_file_atomically(submission.prepare_script_path, prepare_script(job, options));
-  data::write_file_atomically(submission.array_script_path,
+  ilpo::write_file_atomically(submission.prepare_script_path, prepare_script(job, options));
+  ilpo::write_file_atomically(submission.array_script_path,
                               array_script(job, options, submission.layout));
   if (!options.submit || submission.layout.tasks.empty()) return submission;
   if (!on_path("sbatch"))

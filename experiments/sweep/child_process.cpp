@@ -10,7 +10,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "experiments/runner/interrupt.h"
 
 extern char** environ;

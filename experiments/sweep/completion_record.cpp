@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ilpo/data/atomic_file.h"
+#include "base/atomic_file.h"
 
 namespace ilpo::sweep {
 
@@ -46,7 +46,7 @@ void write_completion_record(const std::string& run_dir, const CompletionRecord&
   j["ended"] = r.ended;
   j["seconds"] = r.seconds;
   j["error"] = r.error;
-  data::write_file_atomically((std::filesystem::path(run_dir) / kRecordFile).string(),
+  ilpo::write_file_atomically((std::filesystem::path(run_dir) / kRecordFile).string(),
                               j.dump(2) + "\n");
 }
 

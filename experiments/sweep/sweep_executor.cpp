@@ -16,13 +16,13 @@
 #include <sstream>
 #include <thread>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "experiments/config/experiment_config.h"
 #include "experiments/runner/interrupt.h"
 #include "experiments/sweep/child_process.h"
 #include "experiments/sweep/shared_demonstrations.h"
 #include "experiments/sweep/sweep_merge.h"
-#include "ilpo/data/atomic_file.h"
+#include "base/atomic_file.h"
 #include "ilpo/data/file_lock.h"
 
 namespace ilpo::sweep {
@@ -91,7 +91,7 @@ void claim_directory(const Sweep& sweep, const fs::path& out) {
                        "use another --out, or delete the directory to start over");
     return;
   }
-  data::write_file_atomically(path.string(), sweep.resolved_yaml);
+  ilpo::write_file_atomically(path.string(), sweep.resolved_yaml);
 }
 
 class Executor {
@@ -309,7 +309,7 @@ class Executor {
       return std::nullopt;
     }
     const fs::path config_path = job.dir / kRunConfigFile;
-    data::write_file_atomically(config_path.string(), job.config_yaml);
+    ilpo::write_file_atomically(config_path.string(), job.config_yaml);
     Running r;
     r.job = job;
     r.start = Clock::now();

@@ -6,11 +6,11 @@
 #include <map>
 #include <sstream>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "experiments/config/config_tree.h"
 #include "experiments/runner/learning_curve.h"
 #include "experiments/sweep/completion_record.h"
-#include "ilpo/data/atomic_file.h"
+#include "base/atomic_file.h"
 #include "ilpo/data/file_lock.h"
 
 namespace ilpo::sweep {
@@ -126,9 +126,9 @@ MergeResult merge_results(const Sweep& sweep, const std::string& out_dir, bool v
     ++result.runs;
   }
   result.curve_rows = curves.rows.size();
-  data::write_file_atomically((fs::path(out_dir) / "curves.csv").string(),
+  ilpo::write_file_atomically((fs::path(out_dir) / "curves.csv").string(),
                               curves.to_csv(sweep.swept_keys));
-  data::write_file_atomically((fs::path(out_dir) / "summary.csv").string(),
+  ilpo::write_file_atomically((fs::path(out_dir) / "summary.csv").string(),
                               summaries.to_csv(sweep.swept_keys));
   return result;
 }

@@ -6,7 +6,7 @@
 #include <map>
 #include <set>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "experiments/config/experiment_config.h"
 
 namespace ilpo::sweep {

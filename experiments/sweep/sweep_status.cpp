@@ -4,7 +4,7 @@
 #include <map>
 #include <sstream>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "experiments/sweep/completion_record.h"
 #include "experiments/sweep/sweep_merge.h"
 #include "ilpo/data/file_lock.h"

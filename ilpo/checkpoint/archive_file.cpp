@@ -10,9 +10,9 @@
 #include <utility>
 #include <vector>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "ilpo/checkpoint/zip_integrity.h"
-#include "ilpo/data/atomic_file.h"
+#include "base/atomic_file.h"
 
 namespace ilpo::checkpoint {
 namespace {
@@ -95,7 +95,7 @@ void save_archive_atomically(torch::serialize::OutputArchive& archive, const std
   const fs::path target(path);
   std::error_code ec;
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
-  data::write_file_atomically(path, contents);
+  ilpo::write_file_atomically(path, contents);
 }
 
 torch::serialize::InputArchive load_archive_file(const std::string& path) {

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 
 namespace ilpo::checkpoint {
 namespace {

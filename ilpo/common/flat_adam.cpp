@@ -10,7 +10,7 @@
 #include <emmintrin.h>
 #endif
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 
 namespace ilpo::common {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <torch/torch.h>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 
 namespace ilpo::common {
 

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "ilpo/data/hdf5_util.h"
 #include "ilpo/data/metadata_json.h"
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "ilpo/data/hdf5_util.h"
 #include "ilpo/data/metadata_json.h"
 

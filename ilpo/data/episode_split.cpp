@@ -5,7 +5,7 @@
 #include <numeric>
 #include <string>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "envs/random.h"
 
 namespace ilpo::data {

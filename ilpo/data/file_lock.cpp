@@ -7,7 +7,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 
 namespace ilpo::data {
 

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <numeric>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "envs/random.h"
 #include "ilpo/data/hdf5_util.h"
 #include "ilpo/data/metadata_json.h"

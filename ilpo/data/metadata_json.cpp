@@ -12,7 +12,7 @@
 #include <regex>
 #include <sstream>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "envs/registry.h"
 
 namespace ilpo::data {

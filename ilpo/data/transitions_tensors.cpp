@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "envs/random.h"
 #include "ilpo/data/image_frames.h"
 #include "ilpo/data/transitions.h"

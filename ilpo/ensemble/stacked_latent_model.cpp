@@ -4,7 +4,7 @@
 
 #include <torch/torch.h>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 
 namespace ilpo::ensemble {
 namespace {

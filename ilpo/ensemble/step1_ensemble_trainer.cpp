@@ -7,7 +7,7 @@
 #include <spdlog/spdlog.h>
 #include <torch/torch.h>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "envs/random.h"
 #include "ilpo/common/allocation_policy.h"
 

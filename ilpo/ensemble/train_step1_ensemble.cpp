@@ -5,7 +5,7 @@
 
 #include <torch/torch.h>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "envs/random.h"
 #include "ilpo/methods/ilpo/ilpo_checkpoint.h"
 #include "ilpo/common/device.h"

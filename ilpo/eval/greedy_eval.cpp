@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 
 namespace ilpo::eval {
 

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 
 namespace ilpo::methods {
 

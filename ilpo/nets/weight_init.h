@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 
 namespace torch::nn {
 class Module;

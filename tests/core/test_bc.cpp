@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "core_test_utils.h"
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "envs/registry.h"
 #include "ilpo/methods/bc/bc_method.h"
 

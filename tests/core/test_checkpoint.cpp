@@ -9,7 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include "core_test_utils.h"
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "ilpo/methods/ilpo/ilpo_checkpoint.h"
 #include "stored_zip.h"
 

@@ -6,7 +6,7 @@
 #include <torch/torch.h>
 #include <catch2/catch.hpp>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "ilpo/methods/ilpo/latent_labeling.h"
 #include "ilpo/methods/ilpo/step1_trainer.h"
 #include "ilpo/nets/action_remap.h"

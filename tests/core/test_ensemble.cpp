@@ -9,7 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include "core_test_utils.h"
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "envs/registry.h"
 #include "ilpo/ensemble/step1_ensemble_trainer.h"
 #include "ilpo/ensemble/train_step1_ensemble.h"

@@ -3,7 +3,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "envs/registry.h"
 #include "ilpo/eval/greedy_eval.h"
 

@@ -8,7 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "core_test_utils.h"
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "envs/registry.h"
 #include "envs/vector_env.h"
 #include "ilpo/methods/lapo/lapo_method.h"

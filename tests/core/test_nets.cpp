@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "ilpo/nets/action_remap.h"
 #include "ilpo/nets/latent_model.h"
 #include "ilpo/nets/mlp_encoder.h"

@@ -4,7 +4,7 @@
 #include <torch/torch.h>
 #include <catch2/catch.hpp>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "ilpo/common/flat_adam.h"
 #include "ilpo/common/seeding.h"
 #include "ilpo/methods/ilpo/step1_trainer.h"

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "ilpo/data/collect.h"
 #include "ilpo/data/demo_dataset.h"
 #include "ilpo/data/image_batch_stream.h"

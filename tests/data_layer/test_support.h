@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "envs/experts/expert.h"
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "envs/random.h"
 #include "envs/registry.h"
 #include "ilpo/data/dataset_writer.h"

@@ -5,7 +5,7 @@
 #include "envs/coinrun/coinrun_env.h"
 #include "envs/experts/coinrun_planner.h"
 #include "envs/experts/expert.h"
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "envs/random.h"
 #include "envs/registry.h"
 

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "cli_support.h"
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "experiments/config/config_schema.h"
 #include "experiments/config/config_tree.h"
 #include "experiments/config/experiment_config.h"

@@ -13,7 +13,7 @@
 
 #include "child_process.h"
 #include "cli_support.h"
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "experiments/config/config_tree.h"
 #include "experiments/config/experiment_config.h"
 #include "ilpo/data/demo_dataset.h"

@@ -18,10 +18,10 @@
 
 #include "child_process.h"
 #include "cli_support.h"
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "experiments/runner/learning_curve.h"
 #include "experiments/runner/run_record.h"
-#include "ilpo/data/atomic_file.h"
+#include "base/atomic_file.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -352,8 +352,8 @@ TEST_CASE("an output directory that cannot be created is refused before anything
 TEST_CASE("checked writes report a full disk and leave no partial file behind",
           "[run][reliability]") {
   using ilpo::InputError;
-  using ilpo::data::write_file_atomically;
-  using ilpo::data::write_file_checked;
+  using ilpo::write_file_atomically;
+  using ilpo::write_file_checked;
   const std::string big(1 << 16, 'x');
   CHECK_THROWS_WITH(write_file_checked("/dev/full", big),
                     Catch::Contains("/dev/full") && Catch::Contains("No space left"));
@@ -374,7 +374,7 @@ TEST_CASE("checked writes report a full disk and leave no partial file behind",
 
 TEST_CASE("learning curves and summaries read back exactly as written", "[run][reliability]") {
   using namespace ilpo::runner;
-  using ilpo::data::write_file_atomically;
+  using ilpo::write_file_atomically;
   std::vector<CurveRow> rows(3);
   for (size_t i = 0; i < rows.size(); ++i) {
     rows[i].env = "CartPole-v1";
@@ -407,7 +407,7 @@ TEST_CASE("learning curves and summaries read back exactly as written", "[run][r
 TEST_CASE("run records read back, and the dataset checksum follows every byte",
           "[run][reliability]") {
   using namespace ilpo::runner;
-  using ilpo::data::write_file_atomically;
+  using ilpo::write_file_atomically;
   RunRecord r;
   describe_build_and_host(r, "cpu");
   r.status = "interrupted";

@@ -81,6 +81,21 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
   "$curves" || { cat "$curves"; fail "curves.csv"; }
 echo "curves.csv: $(($(wc -l <"$curves") - 1)) rows of LineWalk-v0 / lookahead"
 
+# The built-in methods run on the out-of-tree environment too: ILPO and BCO from the same
+# state-only demonstrations, each to a finished curve (no score asked of them here).
+for method in ilpo bco; do
+  t=$SECONDS
+  (cd "$tmp" && logged "$method" "$my_ilpo" run "$src/examples/custom_method/line_walk.yaml" \
+    --set method=$method --set seeds=1 --set ilpo.epochs=3 --set bco.inverse_updates=100 \
+    --set bco.policy_updates=100 --out "$tmp/$method")
+  echo "my_ilpo run --set method=$method took $((SECONDS - t)) s"
+  grep -q '"status": "finished"' "$tmp/$method/run.json" || fail "$method: run.json not finished"
+  awk -F, -v m="$method" 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+           $col["env"] == "LineWalk-v0" && $col["method"] == m && $col["return_mean"] + 0 < 0 { ++rows }
+           END { if (rows != 3) { print "expected 3 " m " rows with a negative return, found " rows; exit 1 } }' \
+    "$tmp/$method/curves.csv" || { cat "$tmp/$method/curves.csv"; fail "$method: curves.csv"; }
+done
+
 # A sweep's runs are processes of the same binary (/proc/self/exe): they see the registrations.
 cat >"$tmp/sweep.yaml" <<YAML
 base: $src/examples/custom_method/line_walk.yaml

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "ilpo/common/adam_config.h"
 
 namespace ilpo::methods {

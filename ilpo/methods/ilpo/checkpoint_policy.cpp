@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "ilpo/common/device.h"
 #include "ilpo/common/observation_tensor.h"
 #include "ilpo/methods/ilpo/latent_labeling.h"

@@ -8,7 +8,7 @@
 
 #include <torch/torch.h>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "ilpo/checkpoint/archive_file.h"
 
 namespace ilpo::checkpoint {

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "ilpo/common/adam_config.h"
 #include "ilpo/nets/net_kind.h"
 #include "ilpo/nets/weight_init.h"

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "ilpo/ensemble/train_step1_ensemble.h"
 #include "ilpo/methods/ilpo/ilpo_checkpoint.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"

@@ -5,7 +5,7 @@
 
 #include <torch/torch.h>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 #include "ilpo/methods/divergence.h"
 
 namespace ilpo::methods {

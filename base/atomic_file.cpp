@@ -1,4 +1,4 @@
-#include "ilpo/data/atomic_file.h"
+#include "base/atomic_file.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <cstring>
 
-#include "envs/input_error.h"
+#include "base/input_error.h"
 
-namespace ilpo::data {
+namespace ilpo {
 
 void write_file_checked(const std::string& path, const std::string& contents,
                         const std::string& report_as) {
@@ -52,4 +52,4 @@ void write_file_atomically(const std::string& path, const std::string& contents)
   }
 }
 
-}  // namespace ilpo::data
+}  // namespace ilpo

@@ -7,7 +7,7 @@
 
 #include <string>
 
-namespace ilpo::data {
+namespace ilpo {
 
 void write_file_atomically(const std::string& path, const std::string& contents);
 
@@ -17,4 +17,4 @@ void write_file_atomically(const std::string& path, const std::string& contents)
 void write_file_checked(const std::string& path, const std::string& contents,
                         const std::string& report_as = "");
 
-}  // namespace ilpo::data
+}  // namespace ilpo
