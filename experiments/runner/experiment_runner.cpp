@@ -15,17 +15,18 @@
 
 #include <spdlog/spdlog.h>
 
+#include "base/atomic_file.h"
 #include "base/input_error.h"
 #include "envs/random.h"
 #include "envs/registry.h"
 #include "experiments/runner/interrupt.h"
 #include "experiments/runner/joint_offline_stage.h"
 #include "experiments/runner/method_factory.h"
+#include "experiments/runner/phase_times.h"
 #include "experiments/runner/progress_line.h"
 #include "experiments/runner/run_demonstrations.h"
 #include "experiments/runner/run_record.h"
 #include "ilpo/common/allocation_policy.h"
-#include "base/atomic_file.h"
 #include "ilpo/data/file_lock.h"
 #include "ilpo/eval/greedy_eval.h"
 #include "ilpo/methods/divergence.h"
@@ -83,6 +84,7 @@ struct SeedHooks {
   std::string shared_offline;           ///< another run's or seed's offline phase, to load
   std::function<void()> offline_saved;  ///< after the offline checkpoint is on disk
   std::function<void(const std::vector<CurveRow>&)> rows_changed;  ///< flush curves.csv
+  PhaseTimes* phases = nullptr;                                    ///< where the seed's time goes
 };
 
 std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
@@ -104,12 +106,17 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
   const std::string& load =
       hooks.resumed_offline.empty() ? hooks.shared_offline : hooks.resumed_offline;
   if (!load.empty()) method->load_offline_from(load);
+  PhaseTimes& phases = *hooks.phases;
   throw_if_interrupted();
-  method->train_offline();
+  {
+    const auto timed = phases.measure("offline");
+    method->train_offline();
+  }
   throw_if_interrupted();
   const std::string saved = offline_file(config, out_dir, seed);
   if (hooks.resumed_offline.empty() && !saved.empty()) {
     // Saved now, so that an interrupted online phase resumes without the offline one again.
+    const auto timed = phases.measure("writing");
     method->save_offline(saved);
     hooks.offline_saved();
   }
@@ -117,8 +124,11 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
   std::vector<CurveRow> rows;
   const uint64_t eval_seed = envs::derive_seed(seed, kEvalEnvs);
   auto evaluate = [&](int64_t interactions) {
-    const eval::GreedyEvalResult result =
-        eval::evaluate_greedy(*method, make, {config.schedule.eval_episodes, eval_seed, 1});
+    eval::GreedyEvalResult result;
+    {
+      const auto timed = phases.measure("evaluation");
+      result = eval::evaluate_greedy(*method, make, {config.schedule.eval_episodes, eval_seed, 1});
+    }
     methods::require_finite(
         result.mean, "the evaluation return at " + std::to_string(interactions) + " interactions");
     CurveRow row;
@@ -133,7 +143,10 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
     row.metrics = method->metrics();
     rows.push_back(row);
     all_rows.push_back(row);
-    hooks.rows_changed(all_rows);
+    {
+      const auto timed = phases.measure("writing");
+      hooks.rows_changed(all_rows);
+    }
     spdlog::info("{} seed {} interactions {:>5}: return {:8.2f} ± {:.2f}", config.method, seed,
                  interactions, result.mean, result.std);
   };
@@ -153,6 +166,7 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
       }
     }
     progress.update(t, "return " + std::to_string(static_cast<int>(rows.back().return_mean)));
+    const auto timed = phases.measure("online");
     const int action = method->act_online(*train_env, observation);
     train_env->step(action, result);
     // A shorter training episode is a truncation like the env's own time limit.
@@ -185,9 +199,13 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
       rows.push_back(copy);
       all_rows.push_back(copy);
     }
+    const auto timed = phases.measure("writing");
     hooks.rows_changed(all_rows);
   }
-  method->save_checkpoint(run_dir);
+  {
+    const auto timed = phases.measure("writing");
+    method->save_checkpoint(run_dir);
+  }
   return rows;
 }
 
@@ -327,11 +345,15 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
 
   // Load demonstrations before writing anything, so a bad dataset leaves no results behind.
   RunDemonstrations demos;
+  PhaseTimes phases;
   // NaN until known: an env without an expert has no expert return to compare with.
   double expert_return = std::numeric_limits<double>::quiet_NaN();
   bool expert_return_known = false;
   if (config.uses_demonstrations()) {
-    demos = load_run_demonstrations(config, spec);
+    {
+      const auto timed = phases.measure("demonstrations");
+      demos = load_run_demonstrations(config, spec);
+    }
     if (demos.expert_clean_return) {
       expert_return = *demos.expert_clean_return;
       expert_return_known = true;
@@ -394,14 +416,17 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
   ExperimentResult result;
   std::string stage = "the reference returns";  // where a failure happened, for run.json
   try {
-    methods::RandomMethod random(spec.num_actions, envs::derive_seed(0, kReference));
-    result.random_return = reference_return(random, make, envs::derive_seed(0, kReference));
-    const auto experts = envs::expert_names(spec.name);
-    const bool expert_exists =
-        std::find(experts.begin(), experts.end(), config.demos.expert) != experts.end();
-    if (!expert_return_known && expert_exists) {
-      methods::ExpertMethod expert(config.demos.expert, spec);
-      expert_return = reference_return(expert, make, envs::derive_seed(0, kReference));
+    {
+      const auto timed = phases.measure("reference_returns");
+      methods::RandomMethod random(spec.num_actions, envs::derive_seed(0, kReference));
+      result.random_return = reference_return(random, make, envs::derive_seed(0, kReference));
+      const auto experts = envs::expert_names(spec.name);
+      const bool expert_exists =
+          std::find(experts.begin(), experts.end(), config.demos.expert) != experts.end();
+      if (!expert_return_known && expert_exists) {
+        methods::ExpertMethod expert(config.demos.expert, spec);
+        expert_return = reference_return(expert, make, envs::derive_seed(0, kReference));
+      }
     }
     result.expert_return = expert_return;
     throw_if_interrupted();
@@ -414,6 +439,7 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
     std::map<uint64_t, std::string> ensemble_diverged;
     if (!ensemble_seeds.empty()) {
       stage = "the offline ensemble of " + std::to_string(ensemble_seeds.size()) + " seeds";
+      const auto timed = phases.measure("offline");
       ensemble_diverged = train_joint_offline_stage(
           config, spec, demos.split, ensemble_seeds,
           [&](uint64_t seed) { return seed_dir(out_dir, seed); },
@@ -459,9 +485,11 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
       hooks.rows_changed = [&](const std::vector<CurveRow>& rows) {
         ilpo::write_file_atomically(curves_path, to_csv(rows));
       };
+      hooks.phases = &phases;
       const auto rows = run_one_seed(config, make, demos, seed, out_dir, result.rows, hooks);
       result.summaries.push_back(summarize(rows, result.expert_return, result.random_return));
       spdlog::info("{}", describe(result.summaries.back()));
+      const auto timed = phases.measure("writing");
       ilpo::write_file_atomically(summary_path, to_csv(result.summaries));
       record.finished_seeds.push_back(seed);
       ilpo::write_file_atomically(record_path, to_json(record));
@@ -483,6 +511,7 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
   // Unlike the error paths above, a finished run whose record cannot be written is a failure.
   record.status = "finished";
   record.ended = utc_now_iso8601();
+  record.phase_seconds = phases.seconds();
   ilpo::write_file_atomically(record_path, to_json(record));
   return result;
 }

@@ -209,6 +209,7 @@ std::string to_json(const RunRecord& r) {
                {"cuda", r.cuda}};
   j["started"] = r.started;
   if (!r.ended.empty()) j["ended"] = r.ended;
+  if (!r.phase_seconds.empty()) j["phase_seconds"] = r.phase_seconds;
   // error_handler replace: a reason quoting a corrupt file's bytes must not make the dump throw.
   return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
@@ -252,6 +253,8 @@ std::optional<RunRecord> read_run_record(const std::string& path) {
     r.cuda = host.value("cuda", "");
     r.started = j.at("started").get<std::string>();
     r.ended = j.value("ended", "");
+    if (j.contains("phase_seconds"))
+      r.phase_seconds = j.at("phase_seconds").get<std::map<std::string, double>>();
     return r;
   } catch (const json::exception&) {
     return std::nullopt;

@@ -21,6 +21,7 @@
 /// it detects changed data, it is no defence against deliberate collisions.
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,6 +54,8 @@ struct RunRecord {
   std::string cuda;              ///< common::cuda_description(): "none" without CUDA
   std::string started;
   std::string ended;
+  /// Wall seconds by phase (runner::PhaseTimes), written when the run ends; empty before.
+  std::map<std::string, double> phase_seconds;
 };
 
 /// Fills the build and host fields (version, commit, LibTorch, BLAS, hostname, CPU, thread

@@ -34,6 +34,13 @@ TEST_CASE("ilpo run writes the resolved config, learning curves and summaries", 
   const auto config = read_lines(out + "/config.yaml");
   CHECK(std::find(config.begin(), config.end(), "method: random") != config.end());
   CHECK_THAT(r.output, Catch::Contains("never reached") || Catch::Contains("reached after"));
+  // Where the time went, by phase (experiments/runner/phase_times.h), written as the run ends.
+  std::ifstream record(out + "/run.json");
+  std::stringstream text;
+  text << record.rdbuf();
+  CHECK_THAT(text.str(),
+             Catch::Contains("\"phase_seconds\"") && Catch::Contains("\"evaluation\"") &&
+                 Catch::Contains("\"reference_returns\"") && Catch::Contains("\"writing\""));
 }
 
 TEST_CASE("the expert method returns the expert's return in the curve", "[run][cli]") {
