@@ -1,7 +1,9 @@
 #pragma once
 // Every stream of envs::derive_seed(seed, stream) the project draws from, in one place so that
 // no two consumers of a run's seed share a stream by accident. The values are part of the
-// results: changing one changes every curve that depends on it.
+// results: changing one changes every curve that depends on it. Each built-in method owns a
+// range of 100 (ILPO 1xx, BC 2xx, BCO 3xx, LAPO 4xx; the next one 5xx); a method registered from
+// outside the project takes its streams from 1000 up (docs/extending.md).
 
 #include <cstdint>
 
