@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli_support.h"
 #include "base/input_error.h"
+#include "cli_support.h"
 #include "experiments/config/config_schema.h"
 #include "experiments/config/config_tree.h"
 #include "experiments/config/experiment_config.h"
@@ -137,4 +137,72 @@ TEST_CASE("the runner drives a method registered outside the project like a buil
   std::stringstream text;
   text << curves.rdbuf();
   CHECK_THAT(text.str(), Catch::Contains("CartPole-v1,constant,1,20,"));
+}
+
+namespace {
+enum class Shape { Round, Square };
+struct Nested {
+  double rate = 0.001;
+};
+struct BinderOptions {
+  int64_t steps = 500;
+  bool flag = true;
+  std::string path;
+  Shape shape = Shape::Square;
+  Nested nested;
+};
+
+/// A source that returns fixed values, counting what was asked for.
+struct FixedSource : m::OptionSource {
+  mutable std::vector<std::string> asked;
+  int64_t get_int(const std::string& key) const override { return asked.push_back(key), 7; }
+  double get_double(const std::string& key) const override { return asked.push_back(key), 0.5; }
+  bool get_bool(const std::string& key) const override { return asked.push_back(key), false; }
+  std::string get_string(const std::string& key) const override {
+    asked.push_back(key);
+    return key == "shape" ? "round" : "p.txt";
+  }
+};
+}  // namespace
+
+TEST_CASE("an option binder takes its defaults from the struct and fills it key by key",
+          "[config][methods]") {
+  m::OptionBinder<BinderOptions> keys;
+  keys.add("steps", &BinderOptions::steps, "steps", 1, 1000)
+      .add("flag", &BinderOptions::flag, "a flag")
+      .add("path", &BinderOptions::path, "a path")
+      .choice("shape", &BinderOptions::shape, {{"round", Shape::Round}, {"square", Shape::Square}},
+              "a choice")
+      .add(
+          "rate", [](BinderOptions& o) -> double& { return o.nested.rate; }, "nested", 0, 1);
+  const auto& decls = keys.decls();
+  REQUIRE(decls.size() == 5);
+  CHECK(decls[0].type == m::OptionType::Int);
+  CHECK(decls[0].default_yaml == "500");
+  CHECK(decls[0].max == 1000);
+  CHECK(decls[1].type == m::OptionType::Bool);
+  CHECK(decls[1].default_yaml == "true");
+  CHECK(decls[2].type == m::OptionType::String);
+  CHECK(decls[2].default_yaml == "\"\"");  // an empty string, as YAML
+  CHECK(decls[3].type == m::OptionType::Choice);
+  CHECK(decls[3].default_yaml == "square");
+  CHECK(decls[3].choices == std::vector<std::string>{"round", "square"});
+  CHECK(decls[4].type == m::OptionType::Double);
+  CHECK(decls[4].default_yaml == "0.001");  // the shortest text that reads back as the value
+
+  FixedSource source;
+  const BinderOptions read = keys.read(source);
+  CHECK(source.asked == std::vector<std::string>{"steps", "flag", "path", "shape", "rate"});
+  CHECK(read.steps == 7);
+  CHECK_FALSE(read.flag);
+  CHECK(read.path == "p.txt");
+  CHECK(read.shape == Shape::Round);
+  CHECK(read.nested.rate == 0.5);
+
+  // A default that is none of the choices cannot be declared.
+  m::OptionBinder<BinderOptions> bad;
+  CHECK_THROWS_AS(bad.choice("shape", &BinderOptions::shape, {{"round", Shape::Round}}, "only one"),
+                  std::logic_error);
+  CHECK(m::shortest_decimal(2e-4) == "0.0002");
+  CHECK(m::shortest_decimal(0.1 + 0.2) == "0.30000000000000004");
 }
