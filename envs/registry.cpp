@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "base/input_error.h"
+#include "base/process_registry.h"
 
 namespace ilpo::envs {
 
@@ -52,12 +53,7 @@ std::unique_ptr<Env> EnvRegistry::make(const std::string& name, const EnvParams&
 }
 
 EnvRegistry& env_registry() {
-  static EnvRegistry* registry = [] {
-    auto* created = new EnvRegistry();
-    register_builtin_envs(*created);
-    return created;
-  }();
-  return *registry;
+  return process_registry<EnvRegistry, register_builtin_envs>();
 }
 
 }  // namespace ilpo::envs

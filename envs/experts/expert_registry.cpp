@@ -1,9 +1,10 @@
 #include <stdexcept>
 
+#include "base/input_error.h"
+#include "base/process_registry.h"
 #include "envs/experts/coinrun_planner.h"
 #include "envs/experts/expert.h"
 #include "envs/experts/scripted_experts.h"
-#include "base/input_error.h"
 
 namespace ilpo::envs {
 
@@ -50,14 +51,7 @@ void register_builtin_experts(ExpertRegistry& registry) {
 }
 
 ExpertRegistry& expert_registry() {
-  // Built on first use (not a static initialiser, which the linker may drop from a static
-  // library) and never destroyed, so that it outlives every other static.
-  static ExpertRegistry* registry = [] {
-    auto* created = new ExpertRegistry();
-    register_builtin_experts(*created);
-    return created;
-  }();
-  return *registry;
+  return process_registry<ExpertRegistry, register_builtin_experts>();
 }
 
 }  // namespace ilpo::envs

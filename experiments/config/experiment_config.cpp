@@ -41,8 +41,8 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
   c.method = tree.get_string("method");
   c.registration = &methods::method_registry().find(c.method);  // the schema's choices
   c.seeds = tree.get_seeds("seeds");
-  c.device = tree.get_string("device");
-  c.threads = static_cast<int>(tree.get_int("threads"));
+  c.common.device = tree.get_string("device");
+  c.common.threads = static_cast<int>(tree.get_int("threads"));
   c.ensemble = tree.get_string("ensemble");
 
   c.env.name = tree.get_string("env.name");
@@ -72,8 +72,6 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
   c.schedule.reset_at_eval = tree.get_bool("schedule.reset_at_eval");
 
   c.common.net_kind = nets::parse_net_kind(tree.get_string("net"));
-  c.common.threads = c.threads;
-  c.common.device = c.device;
   const methods::MethodRegistration& method = *c.registration;
   c.method_options = method.read_options
                          ? method.read_options(SectionSource(tree, method.name), c.common)
@@ -87,7 +85,7 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
   // here, with the environment and the device, so that a run refuses them before it generates
   // demonstrations or writes anything.
   try {
-    common::resolve_device(c.device);
+    common::resolve_device(c.common.device);
     if (method.validate)
       method.validate(c.method_options, {spec, c.uses_demonstrations() && c.demos.path.empty(),
                                          c.demos.steps, c.demos.validation_fraction});

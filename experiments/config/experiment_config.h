@@ -43,8 +43,6 @@ struct ExperimentConfig {
   std::string name;
   std::string method;
   std::vector<uint64_t> seeds;
-  std::string device;
-  int threads = 1;
   EnvConfig env;
   DemoConfig demos;
   ScheduleConfig schedule;
@@ -52,7 +50,7 @@ struct ExperimentConfig {
   /// (MethodRegistration::train_offline_jointly): "true", "false", or "auto" (only when `device`
   /// resolves to something other than the CPU).
   std::string ensemble = "auto";
-  methods::CommonSettings common;  ///< net, threads, device
+  methods::CommonSettings common;  ///< the keys net, threads and device, which every method reads
 
   /// The method's registration (the registry keeps it in place) and its option struct, read
   /// from its section; the seed is filled per run by its factory.

@@ -109,14 +109,14 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
   PhaseTimes& phases = *hooks.phases;
   throw_if_interrupted();
   {
-    const auto timed = phases.measure("offline");
+    const auto timed = phases.measure(Phase::Offline);
     method->train_offline();
   }
   throw_if_interrupted();
   const std::string saved = offline_file(config, out_dir, seed);
   if (hooks.resumed_offline.empty() && !saved.empty()) {
     // Saved now, so that an interrupted online phase resumes without the offline one again.
-    const auto timed = phases.measure("writing");
+    const auto timed = phases.measure(Phase::Writing);
     method->save_offline(saved);
     hooks.offline_saved();
   }
@@ -126,7 +126,7 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
   auto evaluate = [&](int64_t interactions) {
     eval::GreedyEvalResult result;
     {
-      const auto timed = phases.measure("evaluation");
+      const auto timed = phases.measure(Phase::Evaluation);
       result = eval::evaluate_greedy(*method, make, {config.schedule.eval_episodes, eval_seed, 1});
     }
     methods::require_finite(
@@ -144,7 +144,7 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
     rows.push_back(row);
     all_rows.push_back(row);
     {
-      const auto timed = phases.measure("writing");
+      const auto timed = phases.measure(Phase::Writing);
       hooks.rows_changed(all_rows);
     }
     spdlog::info("{} seed {} interactions {:>5}: return {:8.2f} ± {:.2f}", config.method, seed,
@@ -166,7 +166,7 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
       }
     }
     progress.update(t, "return " + std::to_string(static_cast<int>(rows.back().return_mean)));
-    const auto timed = phases.measure("online");
+    const auto timed = phases.measure(Phase::Online);
     const int action = method->act_online(*train_env, observation);
     train_env->step(action, result);
     // A shorter training episode is a truncation like the env's own time limit.
@@ -199,11 +199,11 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
       rows.push_back(copy);
       all_rows.push_back(copy);
     }
-    const auto timed = phases.measure("writing");
+    const auto timed = phases.measure(Phase::Writing);
     hooks.rows_changed(all_rows);
   }
   {
-    const auto timed = phases.measure("writing");
+    const auto timed = phases.measure(Phase::Writing);
     method->save_checkpoint(run_dir);
   }
   return rows;
@@ -332,8 +332,8 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
   record.source_config_path = context.source_config_path;
   record.overrides = context.overrides;
   record.seeds = config.seeds;
-  record.threads = config.threads;
-  describe_build_and_host(record, config.device);
+  record.threads = config.common.threads;
+  describe_build_and_host(record, config.common.device);
 
   // One run writes a results directory at a time: two would mix their files. Checked, with
   // whether --out can be written at all, before demonstrations are generated.
@@ -351,7 +351,7 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
   bool expert_return_known = false;
   if (config.uses_demonstrations()) {
     {
-      const auto timed = phases.measure("demonstrations");
+      const auto timed = phases.measure(Phase::Demonstrations);
       demos = load_run_demonstrations(config, spec);
     }
     if (demos.expert_clean_return) {
@@ -417,7 +417,7 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
   std::string stage = "the reference returns";  // where a failure happened, for run.json
   try {
     {
-      const auto timed = phases.measure("reference_returns");
+      const auto timed = phases.measure(Phase::ReferenceReturns);
       methods::RandomMethod random(spec.num_actions, envs::derive_seed(0, kReference));
       result.random_return = reference_return(random, make, envs::derive_seed(0, kReference));
       const auto experts = envs::expert_names(spec.name);
@@ -439,7 +439,7 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
     std::map<uint64_t, std::string> ensemble_diverged;
     if (!ensemble_seeds.empty()) {
       stage = "the offline ensemble of " + std::to_string(ensemble_seeds.size()) + " seeds";
-      const auto timed = phases.measure("offline");
+      const auto timed = phases.measure(Phase::Offline);
       ensemble_diverged = train_joint_offline_stage(
           config, spec, demos.split, ensemble_seeds,
           [&](uint64_t seed) { return seed_dir(out_dir, seed); },
@@ -489,7 +489,7 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
       const auto rows = run_one_seed(config, make, demos, seed, out_dir, result.rows, hooks);
       result.summaries.push_back(summarize(rows, result.expert_return, result.random_return));
       spdlog::info("{}", describe(result.summaries.back()));
-      const auto timed = phases.measure("writing");
+      const auto timed = phases.measure(Phase::Writing);
       ilpo::write_file_atomically(summary_path, to_csv(result.summaries));
       record.finished_seeds.push_back(seed);
       ilpo::write_file_atomically(record_path, to_json(record));

@@ -19,7 +19,7 @@ std::vector<uint64_t> joint_offline_seeds(const config::ExperimentConfig& config
   // stacked network trains them together (docs/performance.md), so "auto" stacks elsewhere only.
   const bool wanted =
       config.ensemble == "true" ||
-      (config.ensemble == "auto" && !common::resolve_device(config.device).is_cpu());
+      (config.ensemble == "auto" && !common::resolve_device(config.common.device).is_cpu());
   const methods::MethodRegistration& method = *config.registration;
   if (!wanted || !method.can_train_offline_jointly ||
       !method.can_train_offline_jointly(config.method_options, spec))

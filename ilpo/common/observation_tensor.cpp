@@ -34,4 +34,11 @@ torch::Tensor observation_tensor(const envs::Observation& observations, int64_t 
   return chw.to(device);
 }
 
+void copy_actions(const torch::Tensor& actions, std::vector<int>& out) {
+  const torch::Tensor cpu = actions.to(torch::kCPU, torch::kInt64).contiguous();
+  out.resize(static_cast<size_t>(cpu.numel()));
+  const int64_t* p = cpu.data_ptr<int64_t>();
+  for (size_t i = 0; i < out.size(); ++i) out[i] = static_cast<int>(p[i]);
+}
+
 }  // namespace ilpo::common

@@ -1,7 +1,8 @@
 #pragma once
 /// Observations as the networks read them, one conversion for every method and for checkpoint
 /// policies: vectors as N x D floats, images (stored H x W x C uint8) as N x C x H x W floats in
-/// [0, 1], the layout the conv networks and the datasets' image tensors use.
+/// [0, 1], the layout the conv networks and the datasets' image tensors use; and the other way,
+/// the networks' actions back into the environments' action list.
 
 #include <cstdint>
 #include <vector>
@@ -20,5 +21,9 @@ std::vector<int64_t> network_observation_shape(const envs::ObservationSpace& spa
 /// one env's observation with rows = 1). Copies into a new float tensor on `device`.
 torch::Tensor observation_tensor(const envs::Observation& observations, int64_t rows,
                                  const envs::ObservationSpace& space, const torch::Device& device);
+
+/// Writes `actions` (N int64 actions, on any device) into `out`, resized to N: what every
+/// method's act_greedy hands back to the evaluation's VectorEnv.
+void copy_actions(const torch::Tensor& actions, std::vector<int>& out);
 
 }  // namespace ilpo::common

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "base/input_error.h"
+#include "base/process_registry.h"
 
 namespace ilpo::methods {
 
@@ -60,12 +61,7 @@ std::vector<std::string> MethodRegistry::names() const {
 }
 
 MethodRegistry& method_registry() {
-  static MethodRegistry* registry = [] {
-    auto* created = new MethodRegistry();
-    register_builtin_methods(*created);
-    return created;
-  }();
-  return *registry;
+  return process_registry<MethodRegistry, register_builtin_methods>();
 }
 
 }  // namespace ilpo::methods

@@ -95,9 +95,7 @@ int BcMethod::act_online(const envs::Env&, const envs::Observation& observation)
 void BcMethod::act_greedy(envs::VectorEnv& envs, std::vector<int>& actions) {
   const torch::Tensor a = greedy_actions(common::observation_tensor(
       envs.observations(), envs.size(), spec_.observation_space, device_));
-  actions.resize(static_cast<size_t>(envs.size()));
-  const int64_t* p = a.data_ptr<int64_t>();
-  for (int i = 0; i < envs.size(); ++i) actions[static_cast<size_t>(i)] = static_cast<int>(p[i]);
+  common::copy_actions(a, actions);
 }
 
 std::vector<Metric> BcMethod::metrics() const {

@@ -71,9 +71,7 @@ void CheckpointPolicy::act_greedy(envs::VectorEnv& envs, std::vector<int>& actio
                                             spec_.observation_space, device_);
   const torch::Tensor a = greedy_ilpo_actions(*checkpoint_.model, *checkpoint_.remap, s,
                                               checkpoint_.acting, checkpoint_.memory.get());
-  actions.resize(static_cast<size_t>(envs.size()));
-  const int64_t* p = a.data_ptr<int64_t>();
-  for (int i = 0; i < envs.size(); ++i) actions[static_cast<size_t>(i)] = static_cast<int>(p[i]);
+  common::copy_actions(a, actions);
 }
 
 }  // namespace ilpo::methods
