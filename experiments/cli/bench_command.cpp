@@ -35,9 +35,10 @@ void add_bench_command(CLI::App& app) {
       ->check(kNonNegative);
   train_cmd
       ->add_option("--only", train->only,
-                   "figure groups to run (default all): step1, conv, online, ensemble")
+                   "figure groups to run (default all): step1, classifiers, conv, online, "
+                   "ensemble")
       ->delimiter(',')
-      ->check(CLI::IsMember({"step1", "conv", "online", "ensemble"}));
+      ->check(CLI::IsMember({"step1", "classifiers", "conv", "online", "ensemble"}));
   train_cmd->callback([=] { bench_train(*train); });
 }
 

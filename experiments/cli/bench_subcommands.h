@@ -18,8 +18,9 @@ struct TrainBenchOptions {
   int reps = 5;       ///< repetitions per figure after one warm-up
   int steps = 300;    ///< step-1 gradient steps (or step-2 interactions) per repetition
   int ensemble = 16;  ///< seeds of the ensemble figure; 0 skips it
-  /// Which groups of figures: step1 (with the sgemm rates its bound uses), conv, online, ensemble.
-  std::vector<std::string> only{"step1", "conv", "online", "ensemble"};
+  /// Which groups of figures: step1 (with the sgemm rates its bound uses), classifiers (BC's and
+  /// BCO's updates), conv, online, ensemble.
+  std::vector<std::string> only{"step1", "classifiers", "conv", "online", "ensemble"};
   bool wants(const std::string& group) const {
     return std::find(only.begin(), only.end(), group) != only.end();
   }

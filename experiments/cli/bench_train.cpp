@@ -14,14 +14,15 @@
 #include <torch/torch.h>
 #include <nlohmann/json.hpp>
 
+#include "base/atomic_file.h"
 #include "base/input_error.h"
 #include "envs/random.h"
 #include "envs/registry.h"
 #include "envs/vector_env.h"
+#include "experiments/cli/bench_classifiers.h"
 #include "experiments/cli/bench_subcommands.h"
 #include "ilpo/common/build_info.h"
 #include "ilpo/common/seeding.h"
-#include "base/atomic_file.h"
 #include "ilpo/ensemble/ensemble_benchmark.h"
 #include "ilpo/eval/greedy_eval.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
@@ -303,8 +304,10 @@ void bench_train(const TrainBenchOptions& o) {
     records.push_back({std::move(name), std::move(env), value, std::move(unit), threads});
   };
 
+  // The large-product rate every arithmetic bound below divides by.
+  const double peak =
+      o.wants("step1") || o.wants("classifiers") ? sgemm_gflops(1024, 1024, 1024, o.reps) : 0.0;
   if (o.wants("step1")) {
-    const double peak = sgemm_gflops(1024, 1024, 1024, o.reps);
     const double small = sgemm_gflops(32, 128, 256, o.reps);
     std::printf("sgemm 1024x1024x1024: %.1f GFLOP/s; 32x128x256 (a step-1 layer): %.1f GFLOP/s\n",
                 peak, small);
@@ -330,6 +333,23 @@ void bench_train(const TrainBenchOptions& o) {
       add("step1_mflop_paper_layout", name, paper / 1e6, "MFLOP", o.threads);
       add("step1_arithmetic_bound_paper_layout", name, paper / (peak * 1e3), "us", o.threads);
     }
+  }
+
+  if (o.wants("classifiers")) {
+    std::printf("\n%-18s %-15s %10s %12s %9s %10s %9s %10s\n", "bc / bco (mlp)", "sizes", "us",
+                "autograd us", "speed-up", "bound us", "x bound", "MFLOP");
+    for (const ClassifierFigure& f : classifier_figures(std::max(50, o.steps), o.reps, peak)) {
+      std::printf("%-18s %-15s %10.1f %12.1f %8.2fx %10.1f %8.2fx %10.2f\n", f.name.c_str(),
+                  f.env.c_str(), f.us, f.autograd_us, f.autograd_us / f.us, f.bound_us,
+                  f.us / f.bound_us, f.mflop);
+      add(f.name, f.env, f.us, "us", o.threads);
+      add(f.name + "_autograd", f.env, f.autograd_us, "us", o.threads);
+      add(f.name + "_arithmetic_bound", f.env, f.bound_us, "us", o.threads);
+      add(f.name + "_mflop", f.env, f.mflop, "MFLOP", o.threads);
+    }
+    std::printf(
+        "(updates: batch 32, us per update; bco_relabel: us to label all 45,000 demonstration "
+        "transitions)\n");
   }
 
   if (o.wants("conv")) {

@@ -8,6 +8,7 @@
 #include <torch/nn/module.h>
 #include <torch/nn/pimpl.h>
 
+#include "ilpo/nets/dense_layout.h"
 #include "ilpo/nets/net_kind.h"
 
 namespace ilpo::nets {
@@ -48,6 +49,9 @@ class EncoderImpl : public torch::nn::Module {
     return {forward(observations), {}};
   }
   virtual int64_t embedding_size() const = 0;
+  /// The encoder as fully connected layers (the last without activation, like forward), for a
+  /// hand-written pass; empty when it is not made of them (conv).
+  virtual std::vector<DenseLayer> dense_layers() const { return {}; }
 };
 TORCH_MODULE(Encoder);
 

@@ -15,4 +15,8 @@ torch::Tensor MlpEncoderImpl::forward(const torch::Tensor& observations) {
   return fc2(torch::leaky_relu(fc1(observations), options_.leak));
 }
 
+std::vector<DenseLayer> MlpEncoderImpl::dense_layers() const {
+  return {{fc1->weight, fc1->bias, true}, {fc2->weight, fc2->bias, false}};
+}
+
 }  // namespace ilpo::nets

@@ -14,6 +14,7 @@ class MlpEncoderImpl : public EncoderImpl {
   explicit MlpEncoderImpl(const EncoderOptions& options);
   torch::Tensor forward(const torch::Tensor& observations) override;
   int64_t embedding_size() const override { return options_.embedding; }
+  std::vector<DenseLayer> dense_layers() const override;
   const EncoderOptions& options() const { return options_; }
 
  private:

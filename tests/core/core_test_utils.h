@@ -113,4 +113,21 @@ inline std::map<std::string, torch::Tensor> gradients_by_name(nets::LatentModel&
   return g;
 }
 
+// max |a - b| over every parameter (or its gradient), relative to the largest |a|.
+inline double largest_relative_difference(torch::nn::Module& a, torch::nn::Module& b,
+                                          bool gradients) {
+  double diff = 0.0, scale = 0.0;
+  const auto pa = a.named_parameters(), pb = b.named_parameters();
+  REQUIRE(pa.size() == pb.size());
+  for (const auto& p : pa) {
+    const torch::Tensor x = gradients ? p.value().grad() : p.value();
+    const torch::Tensor y = gradients ? pb[p.key()].grad() : pb[p.key()];
+    REQUIRE(x.defined());
+    REQUIRE(y.defined());
+    diff = std::max(diff, (x - y).abs().max().item<double>());
+    scale = std::max(scale, x.abs().max().item<double>());
+  }
+  return diff / scale;
+}
+
 }  // namespace ilpo::test

@@ -15,7 +15,9 @@ TEST_CASE("ilpo bench train writes its figures as JSON records", "[bench_train]"
   TempDir dir("bench-train");
   const std::string json = (dir.path / "train.json").string();
   const CommandResult r = run_ilpo(
-      "bench train --reps 1 --steps 20 --ensemble 2 --only step1,online,ensemble --json " + json);
+      "bench train --reps 1 --steps 20 --ensemble 2 --only step1,classifiers,online,ensemble "
+      "--json " +
+      json);
   INFO(r.output);
   REQUIRE(r.status == 0);
   CHECK(r.output.find("threads: torch intra-op 1") != std::string::npos);
@@ -43,6 +45,19 @@ TEST_CASE("ilpo bench train writes its figures as JSON records", "[bench_train]"
     CHECK(by_key.count({"eval_episodes_per_s", env}));
     CHECK(by_key.count({"env_steps_per_s", env}));
   }
+  for (const std::string env : {"CartPole-v1", "Acrobot-v1", "MountainCar-v0"})
+    for (const std::string name :
+         {"bc_update", "bco_inverse_update", "bco_policy_update", "bco_relabel"}) {
+      INFO(name << " " << env);
+      for (const std::string suffix : {"", "_autograd", "_arithmetic_bound", "_mflop"})
+        CHECK(by_key.count({name + suffix, env}));
+    }
+  // BC's update at CartPole sizes: 32 rows through 4 -> 128 -> 256 -> 2, forward and backward
+  // (no input gradient for the first layer): 6.46 MFLOP.
+  const double bc = by_key[{"bc_update_mflop", "CartPole-v1"}].at("value");
+  CHECK(bc == Approx(6.455).epsilon(0.01));
+  // The inverse model runs its embedding over s and s': about twice BC's work.
+  CHECK(by_key[{"bco_inverse_update_mflop", "CartPole-v1"}].at("value").get<double>() > 1.9 * bc);
   CHECK(by_key.count({"ensemble2_step1_seed_steps_per_s", "CartPole-v1"}));
   CHECK(by_key.count({"sequential_step1_seed_steps_per_s", "CartPole-v1"}));
   // The paper-layout step at CartPole sizes is about 32 MFLOP (the PyTorch reference's count).

@@ -5,6 +5,7 @@
 #include <torch/torch.h>
 #include <catch2/catch.hpp>
 
+#include "core_test_utils.h"
 #include "ilpo/common/flat_adam.h"
 #include "ilpo/methods/ilpo/mlp_step1_kernel.h"
 #include "ilpo/methods/ilpo/step1_trainer.h"
@@ -29,21 +30,6 @@ methods::Step1Trainer kernel_test_trainer(const nets::LatentModel& model, bool f
   return methods::Step1Trainer(model, o);
 }
 
-// max |a - b| over every parameter's gradient (or value), relative to the largest |a|.
-double largest_relative_difference(nets::LatentModel& a, nets::LatentModel& b, bool gradients) {
-  double diff = 0.0, scale = 0.0;
-  const auto pa = a->named_parameters(), pb = b->named_parameters();
-  for (const auto& p : pa) {
-    const torch::Tensor x = gradients ? p.value().grad() : p.value();
-    const torch::Tensor y = gradients ? pb[p.key()].grad() : pb[p.key()];
-    REQUIRE(x.defined());
-    REQUIRE(y.defined());
-    diff = std::max(diff, (x - y).abs().max().item<double>());
-    scale = std::max(scale, x.abs().max().item<double>());
-  }
-  return diff / scale;
-}
-
 }  // namespace
 
 TEST_CASE("the MLP kernel's losses and gradients equal autograd's", "[ilpo][step1][kernel]") {
@@ -62,7 +48,7 @@ TEST_CASE("the MLP kernel's losses and gradients equal autograd's", "[ilpo][step
     const methods::Step1Losses a = fused.step(s, d), b = plain.step(s, d);
     CHECK(a.l_min.item<double>() == Approx(b.l_min.item<double>()).epsilon(1e-5));
     CHECK(a.l_exp.item<double>() == Approx(b.l_exp.item<double>()).epsilon(1e-5));
-    CHECK(largest_relative_difference(fused_model, plain_model, /*gradients=*/true) < 1e-5);
+    CHECK(test::largest_relative_difference(*fused_model, *plain_model, /*gradients=*/true) < 1e-5);
     // A real difference would show: the gradients are far from zero everywhere.
     CHECK(fused_model->named_parameters()["policy.fc.weight"].grad().abs().sum().item<double>() >
           1e-3);
@@ -88,7 +74,7 @@ TEST_CASE("training with the MLP kernel follows training with autograd", "[ilpo]
       last = l;
     }
   CHECK(last < 0.8 * first);  // it trained (0.56x here)
-  CHECK(largest_relative_difference(fused_model, plain_model, /*gradients=*/false) < 1e-4);
+  CHECK(test::largest_relative_difference(*fused_model, *plain_model, /*gradients=*/false) < 1e-4);
 }
 
 TEST_CASE("models the MLP kernel does not cover train through autograd", "[ilpo][step1][kernel]") {

@@ -64,18 +64,19 @@ void BcMethod::train_offline() {
   const LogitsFunction logits = [policy](const std::vector<torch::Tensor>& in) {
     return policy->forward(in[0]);
   };
-  trainer_ = std::make_unique<ClassifierTrainer>(policy_->parameters(), logits, t);
+  trainer_ = std::make_unique<ClassifierTrainer>(
+      ClassifierNetwork{policy_->parameters(), logits, policy_->dense_layout()}, t);
   const int64_t per_epoch = trainer_->updates_per_pass(train.size());
   for (int epoch = 1; epoch <= options_.epochs; ++epoch) {
     epoch_losses_.push_back(trainer_->train({states}, actions, per_epoch,
                                             "bc: loss of epoch " + std::to_string(epoch)));
     spdlog::debug("bc: epoch {} loss {:.4f}", epoch, epoch_losses_.back());
   }
-  train_accuracy_ = agreement(predicted_classes(logits, {states}), actions);
+  train_accuracy_ = agreement(trainer_->predict({states}), actions);
   if (demos_.validation.size() > 0)
-    val_accuracy_ = agreement(
-        predicted_classes(logits, {demos_.validation.states.to(device_, torch::kFloat32)}),
-        demos_.validation.actions.to(device_, torch::kInt64));
+    val_accuracy_ =
+        agreement(trainer_->predict({demos_.validation.states.to(device_, torch::kFloat32)}),
+                  demos_.validation.actions.to(device_, torch::kInt64));
   spdlog::info("bc: {} epochs, train accuracy {:.3f}, validation accuracy {:.3f}", options_.epochs,
                train_accuracy_, val_accuracy_);
   trained_ = true;

@@ -28,6 +28,11 @@ BcPolicyImpl::BcPolicyImpl(const BcPolicyOptions& options) : options_(options) {
       register_module("fc_out", torch::nn::Linear(encoder->embedding_size(), options.num_actions));
 }
 
+nets::MaybeDenseLayout BcPolicyImpl::dense_layout() const {
+  return nets::classifier_layout(*state_norm, *encoder, 1, {{fc_out->weight, fc_out->bias, false}},
+                                 options_.leak);
+}
+
 torch::Tensor BcPolicyImpl::forward(const torch::Tensor& raw_states) {
   return fc_out(torch::leaky_relu(encoder->forward(state_norm(raw_states)), options_.leak));
 }

@@ -9,6 +9,7 @@
 #include <torch/nn/modules/linear.h>
 #include <torch/nn/pimpl.h>
 
+#include "ilpo/nets/dense_layout.h"
 #include "ilpo/nets/encoder.h"
 #include "ilpo/nets/standardizer.h"
 
@@ -30,6 +31,8 @@ class BcPolicyImpl : public torch::nn::Module {
   /// Raw observations B x observation_shape -> logits B x |A|.
   torch::Tensor forward(const torch::Tensor& raw_states);
   const BcPolicyOptions& options() const { return options_; }
+  /// The network as dense layers for the hand-written pass; empty for conv encoders.
+  nets::MaybeDenseLayout dense_layout() const;
 
   nets::Standardizer state_norm{nullptr};  ///< identity until fitted
   nets::Encoder encoder{nullptr};          ///< E_p

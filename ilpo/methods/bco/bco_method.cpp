@@ -77,14 +77,20 @@ BcoMethod::BcoMethod(BcoOptions options, envs::EnvSpec spec, data::TransitionSpl
   t.seed = envs::derive_seed(options_.seed, seed_streams::kBcoInverseShuffle);
   const auto inverse = inverse_.ptr();
   inverse_trainer_ = std::make_unique<ClassifierTrainer>(
-      inverse_->parameters(),
-      [inverse](const std::vector<torch::Tensor>& in) { return inverse->forward(in[0], in[1]); },
+      ClassifierNetwork{inverse_->parameters(),
+                        [inverse](const std::vector<torch::Tensor>& in) {
+                          return inverse->forward(in[0], in[1]);
+                        },
+                        inverse_->dense_layout()},
       t);
   t.seed = envs::derive_seed(options_.seed, seed_streams::kBcoPolicyShuffle);
   const auto policy = policy_.ptr();
   policy_trainer_ = std::make_unique<ClassifierTrainer>(
-      policy_->parameters(),
-      [policy](const std::vector<torch::Tensor>& in) { return policy->forward(in[0]); }, t);
+      ClassifierNetwork{
+          policy_->parameters(),
+          [policy](const std::vector<torch::Tensor>& in) { return policy->forward(in[0]); },
+          policy_->dense_layout()},
+      t);
 }
 
 torch::Tensor BcoMethod::greedy_actions(const torch::Tensor& raw_states) {
@@ -126,24 +132,19 @@ void BcoMethod::run_iteration() {
   const int64_t n = buffer_.size();
   const torch::Tensor s = buffer_.states(device_), s2 = buffer_.next_states(device_),
                       a = buffer_.actions(device_);
-  const auto inverse = inverse_.ptr();
-  const LogitsFunction inverse_logits = [inverse](const std::vector<torch::Tensor>& in) {
-    return inverse->forward(in[0], in[1]);
-  };
   // f has not seen this iteration's interactions yet: its accuracy on them is a held-out one.
   if (iterations_ > 0) {
     const int64_t fresh = n - options_.steps_per_iteration;
     inverse_heldout_accuracy_ = agreement(
-        predicted_classes(inverse_logits,
-                          {s.narrow(0, fresh, n - fresh), s2.narrow(0, fresh, n - fresh)}),
+        inverse_trainer_->predict({s.narrow(0, fresh, n - fresh), s2.narrow(0, fresh, n - fresh)}),
         a.narrow(0, fresh, n - fresh));
   }
   const std::string at = " (iteration " + std::to_string(iterations_ + 1) + ")";
   inverse_loss_ =
       inverse_trainer_->train({s, s2}, a, options_.inverse_updates, "bco: inverse-model loss" + at);
-  inverse_accuracy_ = agreement(predicted_classes(inverse_logits, {s, s2}), a);
+  inverse_accuracy_ = agreement(inverse_trainer_->predict({s, s2}), a);
 
-  labels_ = predicted_classes(inverse_logits, {demo_states_, demo_next_states_});
+  labels_ = inverse_trainer_->predict({demo_states_, demo_next_states_});
   policy_loss_ = policy_trainer_->train({demo_states_}, labels_, options_.policy_updates,
                                         "bco: policy loss" + at);
   ++iterations_;
@@ -151,9 +152,8 @@ void BcoMethod::run_iteration() {
   // Diagnostics only: how often f's labels name the action the demonstrator really took.
   if (diagnostic_actions_.defined()) label_agreement_ = agreement(labels_, diagnostic_actions_);
   if (diagnostic_val_actions_.defined())
-    val_label_agreement_ =
-        agreement(predicted_classes(inverse_logits, {val_states_, val_next_states_}),
-                  diagnostic_val_actions_);
+    val_label_agreement_ = agreement(inverse_trainer_->predict({val_states_, val_next_states_}),
+                                     diagnostic_val_actions_);
   spdlog::debug(
       "bco: iteration {} after {} interactions: inverse loss {:.4f} accuracy {:.3f}, policy loss "
       "{:.4f}, label agreement {:.3f}",

@@ -23,10 +23,10 @@
 #include "envs/env_spec.h"
 #include "envs/random.h"
 #include "ilpo/data/transitions.h"
-#include "ilpo/methods/common/classifier_trainer.h"
 #include "ilpo/methods/bco/bco_networks.h"
 #include "ilpo/methods/bco/bco_options.h"
 #include "ilpo/methods/bco/interaction_buffer.h"
+#include "ilpo/methods/common/classifier_trainer.h"
 #include "ilpo/methods/method.h"
 
 namespace ilpo::methods {

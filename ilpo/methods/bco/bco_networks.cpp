@@ -32,6 +32,11 @@ InverseDynamicsImpl::InverseDynamicsImpl(const BcoNetworkOptions& options) : opt
                            torch::nn::Linear(2 * encoder->embedding_size(), options.num_actions));
 }
 
+nets::MaybeDenseLayout InverseDynamicsImpl::dense_layout() const {
+  return nets::classifier_layout(*state_norm, *encoder, 2, {{fc_out->weight, fc_out->bias, false}},
+                                 options_.leak);
+}
+
 torch::Tensor InverseDynamicsImpl::forward(const torch::Tensor& raw_states,
                                            const torch::Tensor& raw_next_states) {
   // One encoder pass over both halves: half the kernel launches of two passes.
@@ -50,6 +55,14 @@ BcoPolicyImpl::BcoPolicyImpl(const BcoNetworkOptions& options) : options_(option
   fc1 = register_module("fc1", torch::nn::Linear(encoder->embedding_size(), options.hidden1));
   fc2 = register_module("fc2", torch::nn::Linear(options.hidden1, options.hidden2));
   fc_out = register_module("fc_out", torch::nn::Linear(options.hidden2, options.num_actions));
+}
+
+nets::MaybeDenseLayout BcoPolicyImpl::dense_layout() const {
+  return nets::classifier_layout(*state_norm, *encoder, 1,
+                                 {{fc1->weight, fc1->bias, true},
+                                  {fc2->weight, fc2->bias, false},
+                                  {fc_out->weight, fc_out->bias, false}},
+                                 options_.leak);
 }
 
 torch::Tensor BcoPolicyImpl::forward(const torch::Tensor& raw_states) {

@@ -15,6 +15,7 @@
 #include <torch/nn/modules/linear.h>
 #include <torch/nn/pimpl.h>
 
+#include "ilpo/nets/dense_layout.h"
 #include "ilpo/nets/encoder.h"
 #include "ilpo/nets/standardizer.h"
 
@@ -42,6 +43,8 @@ class InverseDynamicsImpl : public torch::nn::Module {
   /// Raw states and next states (B x observation_shape each) -> logits B x |A|.
   torch::Tensor forward(const torch::Tensor& raw_states, const torch::Tensor& raw_next_states);
   const BcoNetworkOptions& options() const { return options_; }
+  /// The network as dense layers for the hand-written pass; empty for conv encoders.
+  nets::MaybeDenseLayout dense_layout() const;
 
   nets::Standardizer state_norm{nullptr};
   nets::Encoder encoder{nullptr};
@@ -58,6 +61,8 @@ class BcoPolicyImpl : public torch::nn::Module {
   /// Raw states B x observation_shape -> logits B x |A|.
   torch::Tensor forward(const torch::Tensor& raw_states);
   const BcoNetworkOptions& options() const { return options_; }
+  /// The network as dense layers for the hand-written pass; empty for conv encoders.
+  nets::MaybeDenseLayout dense_layout() const;
 
   nets::Standardizer state_norm{nullptr};
   nets::Encoder encoder{nullptr};

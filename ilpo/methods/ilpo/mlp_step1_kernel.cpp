@@ -1,83 +1,22 @@
 #include "ilpo/methods/ilpo/mlp_step1_kernel.h"
 
-#include <cblas.h>
-
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 
 #include <torch/torch.h>
 
+#include "ilpo/common/dense_ops.h"
+
 namespace ilpo::methods {
 namespace {
 
-// Row-major C (m x n) = alpha op(A) op(B) + beta C, where op(X) is X or its transpose; lda and
-// ldb are the stored matrices' row lengths.
-void gemm(bool trans_a, bool trans_b, int64_t m, int64_t n, int64_t k, const float* a,
-          const float* b, float* c, float beta = 0.0f) {
-  cblas_sgemm(CblasRowMajor, trans_a ? CblasTrans : CblasNoTrans,
-              trans_b ? CblasTrans : CblasNoTrans, static_cast<int>(m), static_cast<int>(n),
-              static_cast<int>(k), 1.0f, a, static_cast<int>(trans_a ? m : k), b,
-              static_cast<int>(trans_b ? k : n), beta, c, static_cast<int>(n));
-}
-
-// The loops below are written branch-free over __restrict pointers so that they vectorise, and
-// kept out of line: inlined into run(), GCC 12 compiled them to scalar code (perf annotate).
-// max(v, 0) + leak * min(v, 0) is exactly lrelu(v).
-#define ILPO_KERNEL_LOOP __attribute__((noinline))
-inline float lrelu(float v, float leak) {
-  return std::max(v, 0.0f) + leak * std::min(v, 0.0f);
-}
-
-// y (rows x cols) = lrelu(x + bias broadcast over rows); x keeps the pre-activation.
-ILPO_KERNEL_LOOP void add_bias_lrelu(float* __restrict x, const float* __restrict bias,
-                                     float* __restrict y, int64_t rows, int64_t cols, float leak) {
-  for (int64_t r = 0; r < rows; ++r)
-    for (int64_t c = 0; c < cols; ++c) {
-      const float v = x[r * cols + c] + bias[c];
-      x[r * cols + c] = v;
-      y[r * cols + c] = lrelu(v, leak);
-    }
-}
-
-// grad *= lrelu'(pre), LibTorch's convention: the slope is `leak` at exactly zero. A plain
-// `pre > 0 ? g : g * leak` compiles to a branch per element (GCC will not speculate the multiply
-// under -ftrapping-math), so both results are formed and one is picked with a bit mask.
-ILPO_KERNEL_LOOP void lrelu_backward(float* __restrict grad, const float* __restrict pre, int64_t n,
-                                     float leak) {
-  for (int64_t i = 0; i < n; ++i) {
-    const float g = grad[i], scaled = g * leak;
-    uint32_t keep, leaked;
-    std::memcpy(&keep, &g, sizeof keep);
-    std::memcpy(&leaked, &scaled, sizeof leaked);
-    const uint32_t mask = 0u - static_cast<uint32_t>(pre[i] > 0.0f);
-    const uint32_t picked = (keep & mask) | (leaked & ~mask);
-    std::memcpy(&grad[i], &picked, sizeof picked);
-  }
-}
-
-// pre = hs + bias + hl (G's first layer on [s; latent], split); act = lrelu(pre).
-ILPO_KERNEL_LOOP void hidden_lrelu(const float* __restrict hs, const float* __restrict bias,
-                                   const float* __restrict hl, float* __restrict pre,
-                                   float* __restrict act, int64_t n, float leak) {
-  for (int64_t k = 0; k < n; ++k) {
-    const float v = hs[k] + bias[k] + hl[k];
-    pre[k] = v;
-    act[k] = lrelu(v, leak);
-  }
-}
-
-// out[c] = Σ_r x[r][c]: a bias gradient.
-ILPO_KERNEL_LOOP void column_sums(const float* __restrict x, int64_t rows, int64_t cols,
-                                  float* __restrict out) {
-  std::fill(out, out + cols, 0.0f);
-  for (int64_t r = 0; r < rows; ++r)
-    for (int64_t c = 0; c < cols; ++c) out[c] += x[r * cols + c];
-}
-
-#undef ILPO_KERNEL_LOOP  // this file may share a unity-build translation unit with others
+using common::add_bias_lrelu;
+using common::column_sums;
+using common::gemm;
+using common::hidden_lrelu;
+using common::lrelu_backward;
 
 bool kernel_ready(const torch::Tensor& t) {
   return t.defined() && t.device().is_cpu() && t.scalar_type() == torch::kFloat32 &&
