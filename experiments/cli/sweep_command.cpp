@@ -31,6 +31,7 @@ struct SweepArgs {
   bool slurm = false;
   slurm::SlurmOptions slurm_options;
   bool no_submit = false;
+  bool exec_runs = false;
 };
 
 void parse_shard(const std::string& text, sweep::SweepOptions& options) {
@@ -82,7 +83,8 @@ void submit_to_slurm(const SweepArgs& args, const sweep::Sweep& sweep, const std
   job.out_dir = fs::absolute(out).lexically_normal().string();
   job.total_runs = sweep.runs.size();
   for (const auto& run : sweep.runs) {
-    const auto record = sweep::read_completion_record((fs::path(job.out_dir) / "runs" / run.id).string());
+    const auto record =
+        sweep::read_completion_record((fs::path(job.out_dir) / "runs" / run.id).string());
     if (!record || !record->ok()) job.unfinished_runs.push_back(run.index);
   }
   slurm::SlurmOptions options = args.slurm_options;
@@ -125,6 +127,19 @@ void run_sweep(const SweepArgs& args) {
     return;
   }
   options.prepare_only = args.prepare_only;
+  if (!args.exec_runs) {
+    // Runs fork from this process, so it must hold single-threaded libraries: restart it once
+    // with the thread variables at 1 (what every run gets anyway) if it was not started so.
+    if (!sweep::single_threaded_environment()) sweep::reexec_single_threaded();
+    if (sweep::single_threaded_environment())
+      options.run_in_fork = [](const std::vector<std::string>& run_args) {
+        std::vector<std::string> text{"ilpo"};
+        text.insert(text.end(), run_args.begin(), run_args.end());
+        std::vector<char*> argv;
+        for (auto& a : text) argv.push_back(a.data());
+        return run_command_line(static_cast<int>(argv.size()), argv.data(), "ilpo run");
+      };
+  }
   runner::install_interrupt_handlers();
   sweep::SweepOutcome outcome;
   try {
@@ -163,6 +178,9 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("--out", args->out_dir, "sweep directory (default runs/NAME)");
   cmd->add_option("--shard", args->shard, "run only runs with index % n == i (i/n, 0-based)");
   cmd->add_flag("--dry-run", args->dry_run, "list the runs (id and overrides) and exit");
+  cmd->add_flag("--exec-runs", args->exec_runs,
+                "start each run as a fresh process of the binary instead of a fork of the sweep "
+                "(slower by the binary's start-up per run)");
   cmd->add_flag("--prepare-only", args->prepare_only,
                 "only the shared steps (demonstrations, shared step 1), then exit");
   cmd->add_flag("--slurm", args->slurm,

@@ -16,13 +16,13 @@
 #include <sstream>
 #include <thread>
 
+#include "base/atomic_file.h"
 #include "base/input_error.h"
 #include "experiments/config/experiment_config.h"
 #include "experiments/runner/interrupt.h"
 #include "experiments/sweep/child_process.h"
 #include "experiments/sweep/shared_demonstrations.h"
 #include "experiments/sweep/sweep_merge.h"
-#include "base/atomic_file.h"
 #include "ilpo/data/file_lock.h"
 
 namespace ilpo::sweep {
@@ -317,7 +317,7 @@ class Executor {
     // --overwrite: sweep.yaml already ties this directory to this sweep, and a run's resolved
     // config changes only when ilpo itself gains keys; its unfinished results are redone then.
     r.pid = start_child({"run", config_path.string(), "--out", job.dir.string(), "--overwrite"},
-                        (job.dir / kLogFile).string());
+                        (job.dir / kLogFile).string(), options_.run_in_fork);
     r.lock = std::move(lock);
     return r;
   }

@@ -2,19 +2,21 @@
 /// Runs a sweep's runs (one shard of them) in parallel child processes, resumably.
 ///
 /// Each run is `ilpo run runs/<id>/sweep_config.yaml --out runs/<id>` in its own process
-/// (this binary, single-threaded), logging to runs/<id>/log.txt, while the sweep holds
-/// runs/<id>/running.lock. When the process exits the sweep writes runs/<id>/sweep_run.json
-/// (ok or failed) and rebuilds the merged CSVs. Runs whose record says ok are skipped; any other
-/// run is redone in its directory, where `ilpo run` resumes what the last attempt left (its
-/// finished seeds, its step-1 checkpoint); a run whose lock another process holds (another shard
-/// or sweep on the same directory) is left to that process. Before the runs: every demonstration
-/// dataset they need is generated once, and with ilpo.share_step1 each (case, grid point) trains
-/// step 1 once in step1/<group id>/ (under a lock), every seed's run then loading it.
+/// (a fork of the sweep or a fresh exec of this binary, single-threaded), logging to
+/// runs/<id>/log.txt, while the sweep holds runs/<id>/running.lock. When the process exits the
+/// sweep writes runs/<id>/sweep_run.json (ok or failed) and rebuilds the merged CSVs. Runs whose
+/// record says ok are skipped; any other run is redone in its directory, where `ilpo run` resumes
+/// what the last attempt left (its finished seeds, its step-1 checkpoint); a run whose lock another
+/// process holds (another shard or sweep on the same directory) is left to that process. Before the
+/// runs: every demonstration dataset they need is generated once, and with ilpo.share_step1 each
+/// (case, grid point) trains step 1 once in step1/<group id>/ (under a lock), every seed's run then
+/// loading it.
 
 #include <cstddef>
 #include <string>
 #include <vector>
 
+#include "experiments/sweep/child_process.h"
 #include "experiments/sweep/completion_record.h"
 #include "experiments/sweep/sweep_spec.h"
 
@@ -28,6 +30,9 @@ struct SweepOptions {
   /// Only the shared steps (demonstrations, shared step-1 models), then return: what a Slurm
   /// preparation job does before the array that depends on it.
   bool prepare_only = false;
+  /// Set: each run is a fork of the sweep calling this (child_process.h), which saves the
+  /// binary's start-up per run; empty: each run is a fresh exec of the binary.
+  InProcessCommand run_in_fork;
 };
 
 struct SweepOutcome {

@@ -189,6 +189,26 @@ TEST_CASE("sweeps with --jobs 1 and --jobs 2 give the same merged curves apart f
   CHECK(read_text(dir.path / "a/summary.csv") == read_text(dir.path / "b/summary.csv"));
 }
 
+TEST_CASE("runs forked from the sweep and runs exec'd afresh give the same results",
+          "[sweep][cli]") {
+  TempDir dir("sweep-fork");
+  write_text(dir.path / "s.yaml", tiny_sweep_yaml(1));
+  // The default forks each run from the sweep; --exec-runs starts the binary for each.
+  const auto forked = run_ilpo("sweep " + dir.str() + "/s.yaml --jobs 2 --out " + dir.str() + "/a");
+  const auto execd =
+      run_ilpo("sweep " + dir.str() + "/s.yaml --jobs 2 --exec-runs --out " + dir.str() + "/b");
+  INFO(forked.output << execd.output);
+  REQUIRE(forked.status == 0);
+  REQUIRE(execd.status == 0);
+  const auto a = csv_without_wall_seconds(dir.path / "a/curves.csv");
+  CHECK(a.size() == 1 + 4 * 3);
+  CHECK(a == csv_without_wall_seconds(dir.path / "b/curves.csv"));
+  // Each run's log holds its own output only, not the sweep's (no stdio buffer copied over).
+  const std::string log = read_text(dir.path / "a/runs/CartPole-v1__random__s0/log.txt");
+  CHECK_THAT(log, Catch::Contains("CartPole-v1 random seed 0"));
+  CHECK_THAT(log, !Catch::Contains("sweep tiny"));
+}
+
 TEST_CASE("a resumed sweep skips finished runs and redoes deleted or unfinished ones",
           "[sweep][cli]") {
   TempDir dir("sweep-resume");
