@@ -14,7 +14,7 @@ packages=(
   libopencv-dev libyaml-cpp-dev libspdlog-dev libfmt-dev libhdf5-dev libcli11-dev
   nlohmann-json3-dev catch2 zlib1g-dev
   python3 python3-numpy python3-h5py python3-matplotlib  # interop tests and plots
-  python3-torch                 # the PyTorch reference of scripts/bench_compare.sh
+  python3-torch python3-yaml    # the PyTorch references and figure bound of scripts/bench_*.sh
   slurm-wlm munge               # a local single-node Slurm for `ilpo sweep --slurm` (tests)
 )
 
