@@ -19,6 +19,7 @@
 #include "base/input_error.h"
 #include "envs/random.h"
 #include "envs/registry.h"
+#include "experiments/runner/dataset_memo.h"
 #include "experiments/runner/interrupt.h"
 #include "experiments/runner/joint_offline_stage.h"
 #include "experiments/runner/method_factory.h"
@@ -360,7 +361,7 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
     }
     record.dataset_id = demos.dataset_id;
     record.dataset_path = demos.dataset_dir;
-    record.dataset_checksum = dataset_checksum(demos.dataset_dir);
+    record.dataset_checksum = memoized_checksum(demos.dataset_dir);
     const int64_t training = demos.split.train.size();
     if (registration.check_training_set) {
       try {

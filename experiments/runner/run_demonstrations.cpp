@@ -8,6 +8,7 @@
 
 #include "base/input_error.h"
 #include "envs/registry.h"
+#include "experiments/runner/dataset_memo.h"
 #include "experiments/runner/demo_cache.h"
 #include "ilpo/data/demo_dataset.h"
 #include "ilpo/data/episode_split.h"
@@ -110,14 +111,22 @@ RunDemonstrations load_run_demonstrations(const config::ExperimentConfig& config
     demos.streamed = true;
     demos.streamed_train_episodes = episodes.train;
   } else {
-    const data::DemoDataset dataset = data::DemoDataset::load(demos.dataset_dir);
-    metadata = dataset.metadata();
+    const auto dataset = memoized_dataset(demos.dataset_dir);
+    metadata = dataset->metadata();
     require_same_env(demos.dataset_dir, metadata.env_spec, spec);
-    demos.split = data::split_by_episode(dataset, split);
+    demos.split = data::split_by_episode(*dataset, split);
   }
   demos.dataset_id = metadata.provenance.dataset_id;
   demos.expert_clean_return = metadata.provenance.expert_clean_return;
   return demos;
+}
+
+void preload_run_demonstrations(const config::ExperimentConfig& config) {
+  if (!config.uses_demonstrations()) return;
+  const std::string dir = resolve_demonstrations(config);
+  const envs::EnvSpec spec = envs::make_env(config.env.name, config.env.params)->spec();
+  if (!streams_step1(config, spec)) memoized_dataset(dir);
+  memoized_checksum(dir);
 }
 
 }  // namespace ilpo::runner

@@ -36,4 +36,9 @@ constexpr int64_t kStreamedValidationBytes = 64 << 20;
 RunDemonstrations load_run_demonstrations(const config::ExperimentConfig& config,
                                           const envs::EnvSpec& spec);
 
+/// Reads into this process's memo (dataset_memo.h) what load_run_demonstrations and the run
+/// record will read for `config`: the dataset (unless it is streamed) and its checksum. A sweep
+/// calls it before forking its runs, which then share what it read.
+void preload_run_demonstrations(const config::ExperimentConfig& config);
+
 }  // namespace ilpo::runner

@@ -20,6 +20,7 @@
 #include "base/input_error.h"
 #include "experiments/config/experiment_config.h"
 #include "experiments/runner/interrupt.h"
+#include "experiments/runner/run_demonstrations.h"
 #include "experiments/sweep/child_process.h"
 #include "experiments/sweep/shared_demonstrations.h"
 #include "experiments/sweep/sweep_merge.h"
@@ -126,6 +127,7 @@ class Executor {
     // Demonstrations first: a dataset that cannot be made is bad input, reported before the
     // sweep directory is touched.
     prepare_demonstrations(configs);
+    if (options_.run_in_fork) preload_for_forked_runs(configs);
     runner::throw_if_interrupted();  // nothing of the sweep written yet
     claim_directory(sweep_, out_);
     for (const auto& [run, damage] : damaged) {
@@ -203,6 +205,18 @@ class Executor {
 
  private:
   fs::path run_dir(const SweepRun& run) const { return out_ / "runs" / run.id; }
+
+  /// Reads the runs' datasets once, here, for the forked runs to share (dataset_memo.h). A
+  /// dataset that fails to read is left to the runs, which record the error each as they would
+  /// without this.
+  static void preload_for_forked_runs(const std::vector<config::ExperimentConfig>& configs) {
+    for (const config::ExperimentConfig& c : configs) {
+      try {
+        runner::preload_run_demonstrations(c);
+      } catch (const InputError&) {
+      }
+    }
+  }
 
   /// After SIGINT / SIGTERM: the merged CSVs hold every run finished so far, then Interrupted.
   void stop_if_interrupted() {
