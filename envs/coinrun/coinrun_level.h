@@ -1,5 +1,7 @@
 #pragma once
-/// CoinRun level generation: a pure function from a level seed to an immutable level.
+/// CoinRun level generation: a pure function from a level seed to an immutable level. Two games'
+/// rules (`Rules`): procgen's, here, and the original 2018 game's (coinrun2018_level.h); both walk
+/// the sections of coinrun_layout.h.
 ///
 /// Follows procgen's `generate_coin_to_the_right` (openai/procgen src/games/coinrun.cpp) as
 /// summarised from procgen's src/games/coinrun.cpp: a 64x64 tile grid framed by walls, a run of
@@ -29,7 +31,24 @@ enum class Tile : uint8_t {
 
 enum class DistributionMode { Easy, Hard };
 
-/// A walking enemy's starting position (its centre; half-size kEntityRadius) and velocity.
+/// Which game a level, and the steps on it, follow.
+enum class Rules : uint8_t {
+  Procgen,      ///< procgen's CoinRun (the default; its modes are DistributionMode)
+  CoinRun2018,  ///< OpenAI's original CoinRun of 2018, the ILPO paper's (coinrun2018_*.h)
+};
+
+/// One stretch of ground the generator built (for describing levels; nothing steps on it).
+struct Section {
+  int x = 0, width = 0;  ///< columns [x, x + width)
+  int height = 0;        ///< rows below it are ground: the agent stands at y = height
+  bool pit = false;
+  int pit_x = 0, pit_width = 0;      ///< the pit's columns
+  int stone_x = 0, stone_width = 0;  ///< a stepping stone in a pit wider than 4 (width 0: none)
+  int lava_height = 0;               ///< rows of lava in the pit, when it holds lava
+};
+
+/// A walking enemy's starting position and velocity: under procgen rules its centre (half-size
+/// kEntityRadius), under coinrun2018 rules its lower-left corner (a unit box).
 struct EnemySpawn {
   float x = 0, y = 0, vx = 0;
   int theme = 0;  ///< colour index, for rendering only
@@ -63,11 +82,14 @@ constexpr uint8_t kSawBit = 2;
 /// One generated level. Immutable once generated; shared between env clones.
 struct Level {
   uint32_t seed = 0;
-  DistributionMode mode = DistributionMode::Easy;
-  int difficulty = 1;                                    ///< procgen's dif, 1..3
-  int num_sections = 0;                                  ///< sections actually built
-  int danger = 0;                                        ///< pit danger: 0 lava, 1 saws, 2 enemies
-  std::array<Tile, kWorldWidth * kWorldHeight> tiles{};  ///< index y * kWorldWidth + x, y up
+  Rules rules = Rules::Procgen;
+  DistributionMode mode = DistributionMode::Easy;  ///< procgen rules only
+  bool high_difficulty = false;                    ///< coinrun2018 rules: difficulty fixed at 3
+  int difficulty = 1;                              ///< procgen's dif, 1..3
+  int num_sections = 0;                            ///< sections actually built
+  int danger = 0;                                  ///< pit danger: 0 lava, 1 saws, 2 enemies
+  std::vector<Section> sections;
+  std::array<Tile, kWorldWidth * kWorldHeight> tiles{};       ///< index y * kWorldWidth + x, y up
   std::array<uint8_t, kWorldWidth * kWorldHeight> objects{};  ///< kCrateBit | kSawBit per cell
   std::vector<Cell> crates;  ///< cells holding a crate (no duplicates)
   std::vector<Cell> saws;
