@@ -1,12 +1,18 @@
 #pragma once
 /// CoinRun as an ilpo environment: procedurally generated platformer levels (coinrun_level.h),
-/// procgen's physics (coinrun_sim.h), observed as uint8 RGB images (coinrun_render.h).
+/// procgen's physics (coinrun_sim.h), observed as uint8 RGB images (coinrun_render.h); or, with
+/// `rules: coinrun2018`, the original 2018 game's levels and physics (coinrun2018_level.h,
+/// coinrun2018_sim.h), the game of the ILPO paper.
 ///
 /// Episode (procgen's src/games/coinrun.cpp): reward 10 and termination on touching the coin;
 /// termination with reward 0 on touching lava, a saw or an enemy, or leaving the world; truncation
-/// after 1000 steps. Each reset picks level_seed = start_level + uniform_int(num_levels) from the
-/// env's RNG (num_levels 0: any seed in [0, 2^31 - 1)), so (start_level, num_levels) selects a
-/// fixed set of levels.
+/// after 1000 steps. Under coinrun2018 rules with `done_timing: late` (its default), the end
+/// comes as the 2018 game reports it: the coin's reward in the step that touches it, and the
+/// termination (reward 0) in the next step, after which the agent has moved once more; a kill
+/// by a saw or a walker terminates in the step it happens. The 2018 game's own timeout (done in
+/// step 1002) is not reproduced: the time limit truncates, as for procgen. Each reset picks
+/// level_seed = start_level + uniform_int(num_levels) from the env's RNG (num_levels 0: any seed in
+/// [0, 2^31 - 1)), so (start_level, num_levels) selects a fixed set of levels.
 
 #include <memory>
 
@@ -20,12 +26,17 @@
 namespace ilpo::envs::coinrun {
 
 enum class ActionSet {
-  Paper,    ///< 7 actions: left, right, jump, down, jump-left, jump-right, no-op
-  Procgen,  ///< procgen's 15: move = a % 9 for a < 9 (vx = move / 3 - 1, vy = move % 3 - 1)
+  Paper,     ///< 7 actions: left, right, jump, down, jump-left, jump-right, no-op
+  Procgen,   ///< procgen's 15: move = a % 9 for a < 9 (vx = move / 3 - 1, vy = move % 3 - 1)
+  Original,  ///< the 2018 game's 7, in its order: no-op, right, left, jump, jump-right,
+             ///< jump-left, down
 };
 
 struct CoinRunOptions {
-  DistributionMode mode = DistributionMode::Easy;
+  Rules rules = Rules::Procgen;
+  DistributionMode mode = DistributionMode::Easy;  ///< procgen rules
+  bool high_difficulty = false;                    ///< coinrun2018 rules: difficulty 3
+  bool late_done = false;  ///< coinrun2018 rules: end one step late, as the 2018 game does
   int start_level = 0;
   int num_levels = 0;    ///< 0: unlimited levels
   int resolution = 128;  ///< 64 or 128
@@ -37,6 +48,9 @@ struct CoinRunOptions {
 /// The paper's 7 actions as procgen move codes, in action-index order.
 constexpr int kPaperMoves[7] = {move::kLeft,     move::kRight,     move::kJump, move::kDown,
                                 move::kJumpLeft, move::kJumpRight, move::kNone};
+/// The 2018 game's 7 actions (its DISCRETE_ACTIONS table) as procgen move codes.
+constexpr int kOriginalMoves[7] = {move::kNone,      move::kRight,    move::kLeft, move::kJump,
+                                   move::kJumpRight, move::kJumpLeft, move::kDown};
 
 class CoinRunEnv : public Env {
  public:
@@ -47,7 +61,8 @@ class CoinRunEnv : public Env {
   std::unique_ptr<Env> clone() const override { return std::make_unique<CoinRunEnv>(*this); }
 
   /// Flat state: level seed, agent (x, y, vx, vy, last_y, on_crate, supported, facing_right,
-  /// time), enemy count and (x, vx) per enemy. Its length is fixed per level.
+  /// time), enemy count and (x, vx) per enemy; under coinrun2018 rules then spring, coin_taken
+  /// and the pending end. Its length is fixed per level.
   bool has_state_vector() const override { return true; }
   std::vector<double> state_vector() const override;
 

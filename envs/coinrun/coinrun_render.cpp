@@ -95,8 +95,10 @@ int Renderer::px_y(float world_y) const {
 Renderer::Renderer(const Level& level, int resolution)
     : resolution_(resolution),
       level_seed_(level.seed),
+      rules_(level.rules),
       mode_(level.mode),
-      unit_(static_cast<float>(resolution) / kVisibleTiles),
+      unit_(static_cast<float>(resolution) /
+            (level.rules == Rules::CoinRun2018 ? kVisibleTiles2018 : kVisibleTiles)),
       palette_(palette_for(level.theme)) {
   // The cache spans the grid plus the margin across, and from the margin below the floor up to
   // what a camera can see above the highest cell the agent can stand on (left of the coin; the
@@ -148,14 +150,21 @@ Renderer::Renderer(const Level& level, int resolution)
     disc(m, centre_x(c.x), centre_y(c.y), 0.47f * unit_, p.saw);
     disc(m, centre_x(c.x), centre_y(c.y), 0.17f * unit_, p.saw_hub);
   }
+  if (rules_ == Rules::CoinRun2018) return;  // the coin can be taken: drawn with each frame
   disc(m, centre_x(level.coin.x), centre_y(level.coin.y), 0.4f * unit_, p.coin_edge);
   disc(m, centre_x(level.coin.x), centre_y(level.coin.y), 0.28f * unit_, p.coin);
 }
 
 void Renderer::render(const Level& level, const State& s, bool paint_velocity, uint8_t* rgb) const {
   const int res = resolution_;
-  const float half = kVisibleTiles / 2;
-  const int ox = px_x(s.x - half), oy = px_y(s.y + half);
+  const bool rules2018 = rules_ == Rules::CoinRun2018;
+  const float half = (rules2018 ? kVisibleTiles2018 : kVisibleTiles) / 2;
+  int ox = px_x(s.x - half), oy = px_y(s.y + half);
+  if (rules2018) {  // the agent box's centre at pixel (res / 2 - 1, res / 2 + 1)
+    ox = static_cast<int>(std::lround((s.x + 0.5f + kMargin) * unit_)) - (res / 2 - 1);
+    oy = static_cast<int>(std::lround((static_cast<float>(cache_top_) - s.y - 0.5f) * unit_)) -
+         (res / 2 + 1);
+  }
 
   // The camera's window of the cached static level. Rows above the cache can only be open sky;
   // columns outside it (never reached while the walls hold the agent) read as wall.
@@ -187,8 +196,16 @@ void Renderer::render(const Level& level, const State& s, bool paint_velocity, u
   const auto ix = [&](float wx) { return static_cast<int>(std::lround(sx(wx))); };
   const auto iy = [&](float wy) { return static_cast<int>(std::lround(sy(wy))); };
 
+  // Under coinrun2018 rules positions are unit boxes' corners: their centres are half a tile on.
+  const float to_centre = rules2018 ? 0.5f : 0.0f;
+  if (rules2018 && !s.coin_taken) {
+    const float cx = static_cast<float>(level.coin.x) + 0.5f;
+    const float cy = static_cast<float>(level.coin.y) + 0.5f;
+    disc(out, sx(cx), sy(cy), 0.4f * unit_, palette_.coin_edge);
+    disc(out, sx(cx), sy(cy), 0.28f * unit_, palette_.coin);
+  }
   for (int i = 0; i < s.num_enemies; ++i) {
-    const float ex = s.enemies[i].x, ey = level.enemies[i].y;
+    const float ex = s.enemies[i].x + to_centre, ey = level.enemies[i].y + to_centre;
     if (std::fabs(ex - s.x) > half + 1 || std::fabs(ey - s.y) > half + 1) continue;
     const Rgb body = palette_.enemies[level.enemies[i].theme];
     disc(out, sx(ex), sy(ey - 0.05f), 0.45f * unit_, body);
@@ -196,15 +213,30 @@ void Renderer::render(const Level& level, const State& s, bool paint_velocity, u
     disc(out, sx(eye_x), sy(ey + 0.1f), 0.1f * unit_, palette_.agent_eye);
   }
 
-  // The agent: its collision box, outlined, with an eye on the side it faces.
-  const int ax0 = ix(s.x - kAgentRx), ay0 = iy(s.y + kAgentRy);
-  const int ax1 = ix(s.x + kAgentRx), ay1 = iy(s.y - kAgentRy);
-  const int line = std::max(1, static_cast<int>(std::lround(unit_ / 10)));
-  fill_rect(out, ax0, ay0, ax1, ay1, palette_.agent_eye);
-  fill_rect(out, ax0 + line, ay0 + line, ax1 - line, ay1 - line, palette_.agent);
-  const float eye_x0 = s.facing_right ? s.x + 0.05f : s.x - 0.4f;
-  fill_rect(out, ix(eye_x0), iy(s.y + 0.35f), std::max(ix(eye_x0) + 1, ix(eye_x0 + 0.35f)),
-            std::max(iy(s.y + 0.35f) + 1, iy(s.y + 0.15f)), palette_.agent_eye);
+  if (rules2018) {
+    // The body is the collision box [x, x + 1] x [y, y + 1]; the head sits on it, inside the
+    // tile above, where the upper half of the 2018 game's 1 x 2 sprite is.
+    const int line = std::max(1, static_cast<int>(std::lround(unit_ / 10)));
+    const auto outlined = [&](float x0, float y0, float x1, float y1) {
+      fill_rect(out, ix(x0), iy(y1), ix(x1), iy(y0), palette_.agent_eye);
+      fill_rect(out, ix(x0) + line, iy(y1) + line, ix(x1) - line, iy(y0) - line, palette_.agent);
+    };
+    outlined(s.x, s.y, s.x + 1, s.y + 1);
+    outlined(s.x + 0.2f, s.y + 1, s.x + 0.8f, s.y + 1.6f);
+    const float eye_x0 = s.facing_right ? s.x + 0.5f : s.x + 0.3f;
+    fill_rect(out, ix(eye_x0), iy(s.y + 1.45f), std::max(ix(eye_x0) + 1, ix(eye_x0 + 0.2f)),
+              std::max(iy(s.y + 1.45f) + 1, iy(s.y + 1.25f)), palette_.agent_eye);
+  } else {
+    // The agent: its collision box, outlined, with an eye on the side it faces.
+    const int ax0 = ix(s.x - kAgentRx), ay0 = iy(s.y + kAgentRy);
+    const int ax1 = ix(s.x + kAgentRx), ay1 = iy(s.y - kAgentRy);
+    const int line = std::max(1, static_cast<int>(std::lround(unit_ / 10)));
+    fill_rect(out, ax0, ay0, ax1, ay1, palette_.agent_eye);
+    fill_rect(out, ax0 + line, ay0 + line, ax1 - line, ay1 - line, palette_.agent);
+    const float eye_x0 = s.facing_right ? s.x + 0.05f : s.x - 0.4f;
+    fill_rect(out, ix(eye_x0), iy(s.y + 0.35f), std::max(ix(eye_x0) + 1, ix(eye_x0 + 0.35f)),
+              std::max(iy(s.y + 0.35f) + 1, iy(s.y + 0.15f)), palette_.agent_eye);
+  }
 
   if (paint_velocity) {
     const int d = static_cast<int>(std::lround(0.2f * static_cast<float>(res)));

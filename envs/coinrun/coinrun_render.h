@@ -7,6 +7,13 @@
 /// camera's window out of it and draws the moving parts (enemies, the agent) and, when asked,
 /// procgen's velocity block: two squares 0.2 H on a side in the top-left corner, grey levels
 /// 0.5 vx / maxspeed + 0.5 and 0.5 vy / max_jump + 0.5. No art is copied from procgen.
+///
+/// Under coinrun2018 rules the geometry is the 2018 game's (its paint_the_world at zoom 5):
+/// 5 pixels a tile at 64 x 64 (12.8 tiles across), the camera putting the centre of the agent's
+/// unit box at pixel (W/2 - 1, H/2 + 1) (Qt's QRect::center of the frame, and the row flip), the
+/// agent a unit box with its head in the tile above (the 2018 sprite is 1 x 2 tiles standing on
+/// the box's bottom), walkers and saws unit boxes at their corners, and the coin gone once taken.
+/// The art stays the project's own flat colours.
 
 #include <cstdint>
 #include <vector>
@@ -39,6 +46,8 @@ class Renderer {
  public:
   /// Tiles visible across the frame (procgen's CoinRun visibility).
   static constexpr float kVisibleTiles = 13.0f;
+  /// coinrun2018: the maze's 64 rows over the 2018 game's default zoom of 5.
+  static constexpr float kVisibleTiles2018 = 64.0f / 5.0f;
 
   /// Draws the static part of `level` at `resolution` x `resolution`.
   Renderer(const Level& level, int resolution);
@@ -56,6 +65,7 @@ class Renderer {
 
   int resolution_;
   uint32_t level_seed_;
+  Rules rules_;
   DistributionMode mode_;
   float unit_;  ///< pixels per tile
   Palette palette_;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "envs/coinrun/coinrun2018_sim.h"
+
 namespace ilpo::envs::coinrun {
 
 namespace {
@@ -122,7 +124,8 @@ bool out_of_world(const State& s) {
 bool operator==(const State& a, const State& b) {
   if (a.x != b.x || a.y != b.y || a.vx != b.vx || a.vy != b.vy || a.last_y != b.last_y ||
       a.on_crate != b.on_crate || a.supported != b.supported || a.facing_right != b.facing_right ||
-      a.time != b.time || a.num_enemies != b.num_enemies)
+      a.time != b.time || a.num_enemies != b.num_enemies || a.spring != b.spring ||
+      a.coin_taken != b.coin_taken || a.pending != b.pending)
     return false;
   for (int i = 0; i < a.num_enemies; ++i)
     if (a.enemies[i].x != b.enemies[i].x || a.enemies[i].vx != b.enemies[i].vx) return false;
@@ -130,6 +133,7 @@ bool operator==(const State& a, const State& b) {
 }
 
 State initial_state(const Level& level) {
+  if (level.rules == Rules::CoinRun2018) return rules2018::initial_state(level);
   State s;
   s.x = 1 + kAgentRx;
   s.y = 1 + kAgentRy;
@@ -140,6 +144,7 @@ State initial_state(const Level& level) {
 }
 
 bool has_support(const Level& level, const State& s) {
+  if (level.rules == Rules::CoinRun2018) return s.supported;
   const float probe_y = s.y - (kAgentRy + kSupportProbe);
   const bool ground = is_wall(level.tile_at(s.x - (kAgentRx - kSupportProbe), probe_y)) ||
                       is_wall(level.tile_at(s.x + (kAgentRx - kSupportProbe), probe_y));
@@ -147,6 +152,7 @@ bool has_support(const Level& level, const State& s) {
 }
 
 StepOutcome step(const Level& level, State& s, int move_code) {
+  if (level.rules == Rules::CoinRun2018) return rules2018::step(level, s, move_code);
   const int action_vx = move_code / 3 - 1;
   int action_vy = move_code % 3 - 1;
   if (action_vx > 0) s.facing_right = true;

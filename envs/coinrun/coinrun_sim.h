@@ -1,6 +1,7 @@
 #pragma once
 /// CoinRun simulation: the dynamic state of one episode and the step function, separate from
-/// level generation and rendering.
+/// level generation and rendering. step(), initial_state() and has_support() follow the level's
+/// rules: procgen's here, the 2018 game's in coinrun2018_sim.cpp.
 ///
 /// Physics from procgen's src/games/coinrun.cpp (and
 /// src/basic-abstract-game.cpp): velocity mixing with `mixrate` (scaled by `air_control` in the
@@ -48,16 +49,24 @@ struct EnemyState {
   float x = 0, vx = 0;  ///< y never changes (Level::enemies[i].y)
 };
 
+enum class EndCause : uint8_t { None, Coin, Lava, Saw, Enemy, OutOfWorld };
+
 /// Everything that changes during an episode (the level itself is immutable).
 struct State {
-  float x = 0, y = 0, vx = 0, vy = 0;  ///< agent centre and velocity, tiles (per step), y up
-  float last_y = 0;                    ///< agent y before the last step (crate landings)
-  bool on_crate = false;               ///< the last step ended standing on a crate
-  bool supported = false;              ///< the agent had support at the start of the last step
-  bool facing_right = true;            ///< for rendering
-  int32_t time = 0;                    ///< steps taken
+  /// Agent position and velocity, tiles (per step), y up: the centre under procgen rules, the
+  /// lower-left corner of its unit box under coinrun2018 rules.
+  float x = 0, y = 0, vx = 0, vy = 0;
+  float last_y = 0;          ///< agent y before the last step (crate landings)
+  bool on_crate = false;     ///< the last step ended standing on a crate
+  bool supported = false;    ///< the agent had support at the start of the last step
+  bool facing_right = true;  ///< for rendering
+  int32_t time = 0;          ///< steps taken
   int32_t num_enemies = 0;
   std::array<EnemyState, kMaxEnemies> enemies{};
+  // coinrun2018 rules only (they stay at their defaults under procgen's):
+  float spring = 0;                   ///< the jump charged while jump is held on support
+  bool coin_taken = false;            ///< the coin was touched (it is gone from the level)
+  EndCause pending = EndCause::None;  ///< the game ended in a step and reports it in the next
 };
 
 bool operator==(const State& a, const State& b);
@@ -65,22 +74,24 @@ inline bool operator!=(const State& a, const State& b) {
   return !(a == b);
 }
 
-enum class EndCause : uint8_t { None, Coin, Lava, Saw, Enemy, OutOfWorld };
-
 struct StepOutcome {
   float reward = 0;
   bool done = false;
   EndCause cause = EndCause::None;
+  /// coinrun2018 rules: this step ended the game (the coin, lava), which the 2018 game reports
+  /// only in the next step's `done`; `cause` says why. Never set under procgen rules.
+  bool late_end = false;
 };
 
-/// The state at the start of an episode on `level`: the agent at (1 + rx, 1 + ry), at rest.
+/// The state at the start of an episode on `level`: the agent at (1 + rx, 1 + ry), at rest
+/// (coinrun2018: at (1, 1)).
 State initial_state(const Level& level);
 
 /// Advances `state` one step under procgen move code `move_code` (0..8).
 StepOutcome step(const Level& level, State& state, int move_code);
 
 /// Whether the agent stands on something it could jump from (the support test of coinrun.md,
-/// evaluated on the current state).
+/// evaluated on the current state; coinrun2018: whether the last step ended on support).
 bool has_support(const Level& level, const State& state);
 
 }  // namespace ilpo::envs::coinrun
