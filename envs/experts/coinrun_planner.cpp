@@ -15,15 +15,44 @@ using coinrun::EnemyState;
 using coinrun::Level;
 using coinrun::State;
 
-/// The macro-actions' moves. Down is left out: it only matters for dropping through crates,
-/// which walking off them does as well.
-constexpr int kMacroMoves[] = {coinrun::move::kRight, coinrun::move::kJumpRight,
-                               coinrun::move::kNone,  coinrun::move::kJump,
-                               coinrun::move::kLeft,  coinrun::move::kJumpLeft};
-constexpr int kNumMacros = sizeof(kMacroMoves) / sizeof(kMacroMoves[0]);
+/// A macro-action: its first move, then `rest` for its other steps.
+struct Macro {
+  int first, rest;
+};
+
+/// procgen's macro-actions repeat one move. Down is left out: it only matters for dropping
+/// through crates, which walking off them does as well.
+constexpr Macro kProcgenMacros[] = {{coinrun::move::kRight, coinrun::move::kRight},
+                                    {coinrun::move::kJumpRight, coinrun::move::kJumpRight},
+                                    {coinrun::move::kNone, coinrun::move::kNone},
+                                    {coinrun::move::kJump, coinrun::move::kJump},
+                                    {coinrun::move::kLeft, coinrun::move::kLeft},
+                                    {coinrun::move::kJumpLeft, coinrun::move::kJumpLeft}};
+/// The 2018 game charges a jump while jump is held and fires it on the next step without it, so
+/// its jumps are one step of jump and then right, none or left.
+constexpr Macro k2018Macros[] = {
+    {coinrun::move::kRight, coinrun::move::kRight}, {coinrun::move::kJump, coinrun::move::kRight},
+    {coinrun::move::kNone, coinrun::move::kNone},   {coinrun::move::kJump, coinrun::move::kNone},
+    {coinrun::move::kLeft, coinrun::move::kLeft},   {coinrun::move::kJump, coinrun::move::kLeft}};
+constexpr int kNumMacros = 6;
+static_assert(sizeof(kProcgenMacros) / sizeof(Macro) == kNumMacros, "six macros a rule set");
+static_assert(sizeof(k2018Macros) / sizeof(Macro) == kNumMacros, "six macros a rule set");
+
+const Macro* macros_for(const Level& level) {
+  return level.rules == coinrun::Rules::CoinRun2018 ? k2018Macros : kProcgenMacros;
+}
+
+int macro_move(const Macro& m, int k) {
+  return k == 0 ? m.first : m.rest;
+}
 
 /// Estimated steps to the coin: the horizontal gap at full speed plus the climb still needed.
 float heuristic(const Level& level, const State& s) {
+  if (level.rules == coinrun::Rules::CoinRun2018) {  // the box's corner touches the coin's cell
+    const float dx = std::max(0.0f, static_cast<float>(level.coin.x - 1) - s.x);
+    const float up = std::max(0.0f, static_cast<float>(level.coin.y) - s.y);
+    return dx / coinrun::kMaxSpeed + up;
+  }
   const float dx = std::max(0.0f, (static_cast<float>(level.coin.x) - 0.5f) - s.x);
   const float up = std::max(0.0f, static_cast<float>(level.coin.y) - (s.y + coinrun::kAgentRy));
   return dx / coinrun::kMaxSpeed + up;
@@ -40,13 +69,15 @@ int64_t quantise(float v, float scale) {
 }
 
 /// The coarse state: agent position to 0.2 tiles, velocity to 0.1 / 0.2 tiles per step, the
-/// crate flag, and the enemies close enough to matter (position to 0.5 tiles and direction).
+/// crate flag (coinrun2018: the charged spring), and the enemies close enough to matter
+/// (position to 0.5 tiles and direction).
 uint64_t state_key(const Level& level, const State& s) {
   uint64_t h = mix(0, static_cast<uint64_t>(quantise(s.x, 5)));
   h = mix(h, static_cast<uint64_t>(quantise(s.y, 5)));
   h = mix(h, static_cast<uint64_t>(quantise(s.vx, 10)));
   h = mix(h, static_cast<uint64_t>(quantise(s.vy, 5)));
   h = mix(h, s.on_crate ? 1 : 0);
+  if (level.rules == coinrun::Rules::CoinRun2018) h = mix(h, s.spring > 0 ? 1 : 0);
   for (int i = 0; i < s.num_enemies; ++i) {
     const EnemyState& e = s.enemies[i];
     if (std::fabs(e.x - s.x) > 8 || std::fabs(level.enemies[i].y - s.y) > 8) continue;
@@ -59,9 +90,10 @@ uint64_t state_key(const Level& level, const State& s) {
 /// Search nodes keep the agent inline and the enemies in one shared pool, so that a node costs
 /// tens of bytes rather than a whole State.
 struct Node {
-  float x, y, vx, vy, last_y;
+  float x, y, vx, vy, last_y, spring;
   int32_t time;
-  bool on_crate, supported, facing_right;
+  bool on_crate, supported, facing_right, coin_taken;
+  coinrun::EndCause pending;
   int32_t parent;
   int32_t steps;  ///< steps taken from the search start
   uint8_t macro;
@@ -71,8 +103,9 @@ class NodeStore {
  public:
   explicit NodeStore(int num_enemies) : num_enemies_(num_enemies) {}
   int add(const State& s, int parent, int steps, int macro) {
-    nodes_.push_back({s.x, s.y, s.vx, s.vy, s.last_y, s.time, s.on_crate, s.supported,
-                      s.facing_right, parent, steps, static_cast<uint8_t>(macro)});
+    nodes_.push_back({s.x, s.y, s.vx, s.vy, s.last_y, s.spring, s.time, s.on_crate, s.supported,
+                      s.facing_right, s.coin_taken, s.pending, parent, steps,
+                      static_cast<uint8_t>(macro)});
     enemies_.insert(enemies_.end(), s.enemies.begin(), s.enemies.begin() + num_enemies_);
     return static_cast<int>(nodes_.size()) - 1;
   }
@@ -80,6 +113,7 @@ class NodeStore {
     const Node& n = nodes_[index];
     s.x = n.x, s.y = n.y, s.vx = n.vx, s.vy = n.vy, s.last_y = n.last_y, s.time = n.time;
     s.on_crate = n.on_crate, s.supported = n.supported, s.facing_right = n.facing_right;
+    s.spring = n.spring, s.coin_taken = n.coin_taken, s.pending = n.pending;
     s.num_enemies = num_enemies_;
     std::copy_n(enemies_.begin() + static_cast<size_t>(index) * num_enemies_, num_enemies_,
                 s.enemies.begin());
@@ -92,14 +126,16 @@ class NodeStore {
   std::vector<EnemyState> enemies_;
 };
 
-/// The moves from the search start to node `index` (then `tail` more steps of `tail_move`),
-/// replayed to record the predicted states.
+/// The moves from the search start to node `index` (then the first `tail_steps` steps of macro
+/// `tail_macro`), replayed to record the predicted states.
 CoinRunPlan make_plan(const Level& level, const State& start, const NodeStore& nodes, int index,
-                      int tail_move, int tail_steps, const CoinRunPlannerOptions& options) {
+                      int tail_macro, int tail_steps, const CoinRunPlannerOptions& options) {
+  const Macro* macros = macros_for(level);
   CoinRunPlan plan;
-  for (int k = 0; k < tail_steps; ++k) plan.moves.push_back(tail_move);
+  for (int k = tail_steps - 1; k >= 0; --k) plan.moves.push_back(macro_move(macros[tail_macro], k));
   for (int i = index; nodes[i].parent >= 0; i = nodes[i].parent)
-    for (int k = 0; k < options.macro_steps; ++k) plan.moves.push_back(kMacroMoves[nodes[i].macro]);
+    for (int k = options.macro_steps - 1; k >= 0; --k)
+      plan.moves.push_back(macro_move(macros[nodes[i].macro], k));
   std::reverse(plan.moves.begin(), plan.moves.end());
   State s = start;
   for (int m : plan.moves) {
@@ -126,6 +162,7 @@ CoinRunPlan CoinRunPlanner::search(const Level& level, const State& start, int s
   float best_h = heuristic(level, start);
   const float w = static_cast<float>(options.heuristic_weight);
 
+  const Macro* macros = macros_for(level);
   int expansions = 0;
   State s, child;
   while (!open.empty() && expansions < options.max_expansions) {
@@ -139,15 +176,15 @@ CoinRunPlan CoinRunPlanner::search(const Level& level, const State& start, int s
       bool dead = false;
       int taken = 0;
       for (; taken < options.macro_steps && !dead; ++taken) {
-        const coinrun::StepOutcome out = coinrun::step(level, child, kMacroMoves[macro]);
-        if (out.cause == coinrun::EndCause::Coin && steps + taken + 1 <= steps_left) {
-          CoinRunPlan plan =
-              make_plan(level, start, nodes, index, kMacroMoves[macro], taken + 1, options);
+        const coinrun::StepOutcome out =
+            coinrun::step(level, child, macro_move(macros[macro], taken));
+        if (out.reward > 0 && steps + taken + 1 <= steps_left) {  // the coin
+          CoinRunPlan plan = make_plan(level, start, nodes, index, macro, taken + 1, options);
           plan.reaches_coin = true;
           plan.expansions = expansions;
           return plan;
         }
-        dead = out.done;
+        dead = out.done || out.late_end;
       }
       if (dead || steps + taken > steps_left) continue;
       if (!seen.insert(state_key(level, child)).second) continue;

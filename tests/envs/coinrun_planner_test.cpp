@@ -2,10 +2,12 @@
 // generated levels are solvable.
 #include <catch2/catch.hpp>
 
+#include <map>
+
+#include "base/input_error.h"
 #include "envs/coinrun/coinrun_env.h"
 #include "envs/experts/coinrun_planner.h"
 #include "envs/experts/expert.h"
-#include "base/input_error.h"
 #include "envs/random.h"
 #include "envs/registry.h"
 
@@ -121,4 +123,59 @@ TEST_CASE("generated levels are solvable (30000 per mode)", "[envs][coinrun][pla
     INFO("unsolved seeds: " << Catch::Detail::stringify(failed));
     CHECK(failed.empty());
   }
+}
+
+namespace {
+
+/// Under coinrun2018 rules: the planner's episodes on levels first..first+count-1 (the coin's
+/// reward comes a step before the end, so returns are summed), by difficulty.
+std::map<int, Score> play_2018(uint32_t first, int count, bool high, double noise = 0.0) {
+  auto env_ptr = make_env("CoinRun", {{"rules", "coinrun2018"},
+                                      {"resolution", "64"},
+                                      {"action_set", "original"},
+                                      {"high_difficulty", high ? "true" : "false"}});
+  auto& env = dynamic_cast<CoinRunEnv&>(*env_ptr);
+  auto planner = make_expert("planner", env.spec());
+  Rng rng(5);
+  std::map<int, Score> scores;
+  for (uint32_t level = first; level < first + static_cast<uint32_t>(count); ++level) {
+    Observation obs;
+    env.reset_to_level(level, obs);
+    planner->begin_episode();
+    StepResult r;
+    double total = 0;
+    do {
+      int action = planner->act(env, obs);
+      if (noise > 0 && rng.bernoulli(noise)) action = rng.uniform_int(env.spec().num_actions);
+      env.step(action, r);
+      total += r.reward;
+      std::swap(obs, r.observation);
+    } while (!r.terminated && !r.truncated);
+    Score& s = scores[env.level().difficulty];
+    s.solved += total > 0 ? 1 : 0;
+    ++s.episodes;
+  }
+  return scores;
+}
+
+}  // namespace
+
+TEST_CASE("the planner solves coinrun2018 levels", "[envs][coinrun][planner][coinrun2018]") {
+  // `ilpo envs describe-level --env-param rules=coinrun2018 --count 5000 --plan` measured every
+  // one of levels 0-4999 solved (docs/coinrun_log.md); here 300 of them and 100 at difficulty 3.
+  for (const auto& [difficulty, s] : play_2018(0, 300, false)) {
+    INFO("difficulty " << difficulty);
+    CHECK(s.solved == s.episodes);
+  }
+  const Score high = play_2018(0, 100, true).at(3);
+  CHECK(high.solved == high.episodes);
+  // The configs' easy and hard levels (configs/paper/coinrun_original_cpu.yaml).
+  CHECK(play_2018(2, 1, false).at(1).solved == 1);
+  CHECK(play_2018(2973, 1, false).at(3).solved == 1);
+  // With a quarter of the actions random, as for demonstrations, it still reaches most coins.
+  int solved = 0, episodes = 0;
+  for (const auto& [difficulty, s] : play_2018(0, 90, false, 0.25))
+    solved += s.solved, episodes += s.episodes;
+  WARN("coinrun2018 planner with 25% random actions: " << solved << " of " << episodes);
+  CHECK(solved >= episodes * 2 / 3);
 }
