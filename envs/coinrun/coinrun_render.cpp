@@ -116,14 +116,19 @@ Renderer::Renderer(const Level& level, int resolution)
   const Palette& p = palette_;
   const int strip = std::max(1, static_cast<int>(std::lround(0.3f * unit_)));
 
-  // Ground and lava in horizontal runs of one tile type.
+  // Ground and lava in horizontal runs of one tile type. Outside the grid procgen reads wall;
+  // the 2018 game draws nothing there (its background shows).
+  const auto drawn = [&](int i, int j) {
+    const bool outside = i < 0 || j < 0 || i >= kWorldWidth || j >= kWorldHeight;
+    return outside && rules_ == Rules::CoinRun2018 ? Tile::Space : level.tile(i, j);
+  };
   for (int j = -kMargin; j < cache_top_; ++j) {
     const int y0 = px_y(static_cast<float>(j + 1)), y1 = px_y(static_cast<float>(j));
     int i = -kMargin;
     while (i < kWorldWidth + kMargin) {
-      const Tile t = level.tile(i, j);
+      const Tile t = drawn(i, j);
       int end = i + 1;
-      while (end < kWorldWidth + kMargin && level.tile(end, j) == t) ++end;
+      while (end < kWorldWidth + kMargin && drawn(end, j) == t) ++end;
       const int x0 = px_x(static_cast<float>(i)), x1 = px_x(static_cast<float>(end));
       if (is_wall(t)) {
         fill_rect(m, x0, y0, x1, y1, p.wall);
@@ -175,7 +180,8 @@ void Renderer::render(const Level& level, const State& s, bool paint_velocity, u
     const int row = oy + v;
     const bool inside = row >= 0 && row < cache_h_;
     if (!inside || cx0 != ox || cx1 != ox + res) {
-      const Rgb fill = row < 0 ? palette_.background : palette_.wall;
+      const Rgb fill =
+          row < 0 || rules_ == Rules::CoinRun2018 ? palette_.background : palette_.wall;
       for (int u = 0; u < res; ++u) {
         dst[3 * u] = fill.r;
         dst[3 * u + 1] = fill.g;
