@@ -1,6 +1,11 @@
-// `ilpo envs list` (environments, their parameters and experts) and `ilpo envs verify`.
+// `ilpo envs list` (environments, their parameters and experts), `ilpo envs verify` and
+// `ilpo envs describe-level` (what CoinRun levels contain, and whether the planner solves them).
 #include <cstdio>
+#include <map>
 
+#include "base/input_error.h"
+#include "envs/coinrun/coinrun_describe.h"
+#include "envs/coinrun/coinrun_env.h"
 #include "envs/experts/expert.h"
 #include "envs/golden_replay.h"
 #include "envs/registry.h"
@@ -44,6 +49,56 @@ void verify_env(const std::string& env_name, const std::string& env_params,
   }
 }
 
+/// The planner's episode on the env's current level, played closed-loop to the time limit:
+/// whether it reached the coin, and in how many steps.
+std::pair<bool, int> planner_episode(envs::Env& env, const envs::Observation& first) {
+  auto planner = envs::make_expert("planner", env.spec());
+  planner->begin_episode();
+  envs::Observation obs = first;
+  envs::StepResult r;
+  double total = 0;
+  int steps = 0, coin_step = 0;
+  do {
+    env.step(planner->act(env, obs), r);
+    ++steps;
+    if (r.reward > 0 && total <= 0) coin_step = steps;
+    total += r.reward;
+    std::swap(obs, r.observation);
+  } while (!r.terminated && !r.truncated);
+  return {total > 0, coin_step};
+}
+
+void describe_levels(const std::string& env_name, const std::string& env_params, int first,
+                     int count, bool plan) {
+  auto env = envs::make_env(env_name, envs::parse_env_params(env_params));
+  auto* coinrun = dynamic_cast<envs::coinrun::CoinRunEnv*>(env.get());
+  if (!coinrun) throw InputError("describe-level needs a CoinRun environment, got " + env_name);
+  if (first < 0 || count < 1) throw InputError("describe-level: --level >= 0 and --count >= 1");
+  std::map<int, std::pair<int, int>> by_difficulty;  // difficulty -> (solved, levels)
+  for (int level = first; level < first + count; ++level) {
+    envs::Observation obs;
+    coinrun->reset_to_level(static_cast<uint32_t>(level), obs);
+    const auto& l = coinrun->level();
+    std::string line =
+        count == 1 ? envs::coinrun::describe_level(l) : envs::coinrun::level_summary(l) + "\n";
+    if (plan) {
+      const auto [solved, steps] = planner_episode(*env, obs);
+      auto& tally = by_difficulty[l.difficulty];
+      tally.first += solved ? 1 : 0;
+      ++tally.second;
+      line += std::string(count == 1 ? "  " : "    ") +
+              (solved ? "the planner reaches the coin in " + std::to_string(steps) + " steps"
+                      : std::string("the planner does not reach the coin")) +
+              "\n";
+    }
+    std::fputs(line.c_str(), stdout);
+  }
+  if (plan && count > 1)
+    for (const auto& [difficulty, tally] : by_difficulty)
+      std::printf("difficulty %d: the planner reaches the coin on %d of %d levels (%.1f%%)\n",
+                  difficulty, tally.first, tally.second, 100.0 * tally.first / tally.second);
+}
+
 }  // namespace
 
 void add_envs_command(CLI::App& app) {
@@ -61,6 +116,26 @@ void add_envs_command(CLI::App& app) {
   verify->add_option("--env-param", *env_params, "key=value,... environment parameters");
   verify->add_option("file", *csv, "reference CSV")->required();
   verify->callback([=] { verify_env(*env_name, *env_params, *csv); });
+
+  auto* describe = envs_cmd->add_subcommand(
+      "describe-level",
+      "print what CoinRun levels contain: difficulty, length, pits, hazards, enemies, crates, "
+      "the coin");
+  auto d_env = std::make_shared<std::string>("CoinRun");
+  auto d_params = std::make_shared<std::string>();
+  auto d_level = std::make_shared<int>(0);
+  auto d_count = std::make_shared<int>(1);
+  auto d_plan = std::make_shared<bool>(false);
+  describe->add_option("--env", *d_env, "environment name (CoinRun)");
+  describe->add_option("--env-param", *d_params,
+                       "key=value,... environment parameters (e.g. rules=coinrun2018)");
+  describe->add_option("--level", *d_level, "level seed (the first, with --count)");
+  describe->add_option("--count", *d_count,
+                       "describe this many levels from --level, one line each");
+  describe->add_flag("--plan", *d_plan,
+                     "also play each level with the planner expert (to the time limit) and say "
+                     "whether it reaches the coin; with --count, the rate per difficulty");
+  describe->callback([=] { describe_levels(*d_env, *d_params, *d_level, *d_count, *d_plan); });
 }
 
 }  // namespace ilpo::cli

@@ -29,6 +29,7 @@
 
 #include "envs/coinrun/coinrun2018_level.h"
 #include "envs/coinrun/coinrun2018_sim.h"
+#include "envs/coinrun/coinrun_describe.h"
 #include "envs/coinrun/coinrun_env.h"
 #include "envs/coinrun/coinrun_render.h"
 #include "envs/coinrun/coinrun_sim.h"
@@ -475,4 +476,34 @@ TEST_CASE("coinrun2018 frames have the 2018 game's geometry",
   s.coin_taken = true;
   renderer.render(level, s, false, px.data());
   CHECK(coin_pixels() == 0);
+}
+
+TEST_CASE("level contents name pits, hazards and traps", "[envs][coinrun][coinrun2018]") {
+  // The hard level of configs/paper/coinrun_original_cpu.yaml (its grid is in the fixture).
+  const Level hard = generate_level_2018(2973, false);
+  const LevelContents c = level_contents(hard);
+  CHECK(c.difficulty == 3);
+  CHECK(c.length == 22);
+  CHECK(c.pit_widths == std::vector<int>{4});
+  CHECK(c.lava_pits == 1);
+  CHECK(c.trapped_pits == 1);  // the saw at (20, 6), past the pit
+  CHECK(c.saws == 1);
+  CHECK(c.walkers == 0);
+  CHECK_THAT(describe_level(hard), Catch::Contains("section x 9-16: ground height 9 (+3), pit x "
+                                                   "11-14 (width 4) holding lava 1 high"));
+  // The easy one: one low step, nothing else.
+  const LevelContents e = level_contents(generate_level_2018(2, false));
+  CHECK(e.difficulty == 1);
+  CHECK(e.pit_widths.empty());
+  CHECK(e.saws + e.walkers + e.crates == 0);
+  CHECK(e.highest_step == 1);
+  // procgen's level 0, the configs' level before: difficulty 1, a 4-high step, one crate stack,
+  // no hazard, in either mode.
+  for (const auto mode : {DistributionMode::Easy, DistributionMode::Hard}) {
+    const LevelContents p = level_contents(generate_level(0, mode));
+    CHECK(p.difficulty == 1);
+    CHECK(p.highest_step == 4);
+    CHECK(p.saws + p.walkers == 0);
+    CHECK(p.pit_widths.empty());
+  }
 }

@@ -55,3 +55,25 @@ TEST_CASE("ilpo --version names the version, commit, LibTorch, BLAS and CUDA", "
   CHECK(std::regex_search(r.output, std::regex(R"(\nLibTorch: \d+\.\d+)")));
   CHECK_THAT(r.output, Catch::Contains("\nBLAS: ") && Catch::Contains("\nCUDA: "));
 }
+
+TEST_CASE("ilpo envs describe-level prints a CoinRun level's contents", "[cli][envs]") {
+  auto r = run_ilpo(
+      "envs describe-level --env CoinRun --level 2973 --env-param rules=coinrun2018,resolution=64 "
+      "--plan");
+  INFO(r.output);
+  CHECK(r.status == 0);
+  CHECK_THAT(r.output, Catch::Contains("level 2973 (coinrun2018): difficulty 3, length 22") &&
+                           Catch::Contains("pit x 11-14 (width 4) holding lava 1 high") &&
+                           Catch::Contains("trapped pits 1") && Catch::Contains("saw at (20, 6)") &&
+                           Catch::Contains("coin at (23, 6)") &&
+                           Catch::Contains("the planner reaches the coin in"));
+  r = run_ilpo("envs describe-level --level 0 --count 30 --env-param rules=coinrun2018 --plan");
+  INFO(r.output);
+  CHECK(r.status == 0);
+  CHECK(std::regex_search(r.output, std::regex(R"(\nlevel 29 \(coinrun2018\): difficulty \d)")));
+  CHECK(std::regex_search(
+      r.output, std::regex(R"(difficulty 1: the planner reaches the coin on \d+ of \d+ levels)")));
+  r = run_ilpo("envs describe-level --env CartPole-v1 --level 0");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Catch::Contains("needs a CoinRun environment"));
+}
