@@ -1,6 +1,7 @@
 # ILPO on CoinRun, easy mode, at the paper's scale (ICML 2019, section 5.3 and appendix):
 # 128 x 128 RGB observations, the conv/deconv networks, |Z| = 5, step-1 batch 100, 10 epochs,
-# demonstrations from the planner expert on one fixed easy level, 1000 interactions of step 2.
+# demonstrations from the planner expert on one fixed easy level (level 0 of procgen's rules),
+# 1000 interactions of step 2.
 # The paper used 1000 demonstration episodes; datasets here are sized in steps, and the planner
 # with 25% random actions averages 37 steps an episode on this level (40 episodes measured), so
 # 37,000 steps is about 1000 episodes.

@@ -1,5 +1,6 @@
-# ILPO on CoinRun (easy level 0) sized for this project's 2-core CPU machine: 64 x 64 (procgen's
-# native size; the conv stack has one stride-2 level fewer than at 128), the paper's |Z| = 5, but
+# ILPO on CoinRun (level 0 of procgen's rules, easy mode) sized for this project's 2-core CPU
+# machine: 64 x 64 (procgen's native size; the conv stack has one stride-2 level fewer than at
+# 128), the paper's |Z| = 5, but
 # 8,000 demonstration steps (212 planner episodes of ~38 steps) and batch 32 for 5 epochs at
 # Adam lr 1e-3: 1,120 step-1 gradient steps, about 14 minutes here. The paper's lr 2e-4 had
 # thousands of steps; with a few hundred it left G predicting "jump" or "not jump" only, so
