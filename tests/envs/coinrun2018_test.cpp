@@ -23,6 +23,7 @@
 
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -176,7 +177,7 @@ TEST_CASE("coinrun2018 levels match the 2018 game's", "[envs][coinrun][coinrun20
 
 TEST_CASE("coinrun2018 steps match the 2018 game's", "[envs][coinrun][coinrun2018][physics]") {
   const auto blocks = read_fixture("trajectory");
-  REQUIRE(blocks.size() >= 2);
+  REQUIRE(blocks.size() >= 3);
   for (const Block& b : blocks) {
     const uint32_t seed = static_cast<uint32_t>(std::stoul(b.header[1]));
     const Level level = generate_level_2018(seed, b.header[3] == "1");
@@ -309,7 +310,7 @@ TEST_CASE("coinrun2018: a step moves in 2 sub-steps, touching cells after each",
   CHECK(s.vx == Approx(kMixRate * kMaxSpeed).epsilon(0));  // then the push, after the move
 }
 
-TEST_CASE("coinrun2018: hazards are tested before the move; the end comes a step late",
+TEST_CASE("coinrun2018: hazards are tested before the move, and the end comes a step late",
           "[envs][coinrun][coinrun2018][physics]") {
   Level level = empty_2018();
   level.add_saw(12, 1);
@@ -506,4 +507,39 @@ TEST_CASE("level contents name pits, hazards and traps", "[envs][coinrun][coinru
     CHECK(p.saws + p.walkers == 0);
     CHECK(p.pit_widths.empty());
   }
+}
+
+TEST_CASE("coinrun2018 episodes are deterministic, clone and restore exactly",
+          "[envs][coinrun][coinrun2018]") {
+  using ilpo::envs::make_env;
+  using ilpo::envs::Rng;
+  using ilpo::envs::StepResult;
+  auto env = make_env("CoinRun", {{"rules", "coinrun2018"}, {"resolution", "64"}});
+  Rng actions(11);
+  int ends = 0;
+  for (uint64_t episode = 0; episode < 8; ++episode) {
+    env->reset(episode);
+    StepResult a, b;
+    std::unique_ptr<ilpo::envs::Env> copy;
+    int steps = 0;
+    do {
+      const int action = actions.uniform_int(env->spec().num_actions);
+      env->step(action, a);
+      if (copy) {
+        copy->step(action, b);
+        CHECK(a.observation.pixels == b.observation.pixels);
+        CHECK(a.reward == b.reward);
+        CHECK(a.terminated == b.terminated);
+      }
+      if (++steps == 30 && !a.terminated && !a.truncated) {
+        copy = env->clone();
+        auto restored = env->clone();
+        restored->set_state_vector(env->state_vector(), env->elapsed_steps());
+        CHECK(dynamic_cast<CoinRunEnv&>(*restored).state() ==
+              dynamic_cast<CoinRunEnv&>(*env).state());
+      }
+    } while (!a.terminated && !a.truncated);
+    ends += a.terminated ? 1 : 0;
+  }
+  CHECK(ends > 0);  // random actions meet hazards (or the coin) on some of these levels
 }

@@ -403,6 +403,9 @@ def main():
     print_trajectory(1, False, [1] * 6 + [3, 1, 1, 1, 1, 1, 1, 1] + [1] * 10 + [4, 4, 0, 1, 1] +
                      [1] * 20)
     print_trajectory(0, False, [1] * 12 + [3, 3, 1] + [1] * 25)
+    # Onto a crate stack, down through it, up onto the platform and into its lava pit.
+    print_trajectory(2973, False, [1] * 8 + [3] + [1] * 8 + [0] * 6 + [3, 0] + [6] * 4 + [1] * 9 +
+                     [6] * 12 + [1] * 10 + [3] + [1] * 40)
     return 0
 
 
