@@ -95,10 +95,13 @@ float as_float(const std::string& s) {
   return std::stof(s);
 }
 
-/// An empty 2018 level: the frame, the floor (row 0), the coin at (62, 1).
-Level empty_2018() {
+/// An empty 2018 level: the frame, the floor (row 0), the coin at (coin_x, 1).
+Level empty_2018(int coin_x = kWorldWidth - 2) {
   Level level = empty_level();
   level.rules = Rules::CoinRun2018;
+  level.set_tile(level.coin.x, level.coin.y, Tile::Space);
+  level.coin = {coin_x, 1};
+  level.set_tile(coin_x, 1, Tile::Coin);
   return level;
 }
 
@@ -284,10 +287,7 @@ TEST_CASE("coinrun2018: vx changes after the move, by 0.03 a step in the air",
 
 TEST_CASE("coinrun2018: a step moves in 2 sub-steps, touching cells after each",
           "[envs][coinrun][coinrun2018][physics]") {
-  Level level = empty_2018();
-  level.set_tile(level.coin.x, level.coin.y, Tile::Space);
-  level.coin = {12, 1};
-  level.set_tile(12, 1, Tile::Coin);
+  Level level = empty_2018(12);
   // From x = 10.95 at 0.5 a step: the first half-step ends at 11.2 (cells 10-11 touched), the
   // second at 11.45 touching cells 11-12: the coin, in this step. One whole step would touch
   // cells 10-11 only.
@@ -440,10 +440,7 @@ TEST_CASE("coinrun2018 in the env: parameters, actions, the late end, state vect
 
 TEST_CASE("coinrun2018 frames have the 2018 game's geometry",
           "[envs][coinrun][coinrun2018][render]") {
-  Level level = empty_2018();
-  level.set_tile(level.coin.x, level.coin.y, Tile::Space);
-  level.coin = {13, 1};
-  level.set_tile(13, 1, Tile::Coin);
+  Level level = empty_2018(13);
   const Renderer renderer(level, 64);
   const Palette p = palette_for(level.theme);
   std::vector<uint8_t> px(64 * 64 * 3);
