@@ -302,6 +302,14 @@ TEST_CASE("coinrun2018: a step moves in 2 sub-steps, touching cells after each",
   CHECK(s.y == 1.0f);
   CHECK(s.vy == 0.0f);
   CHECK(s.supported);
+  // A ceiling (row 3) stops a jump in its second half-step: the box's top at the ceiling, vy 0.
+  Level roof = empty_2018();
+  for (int x = 8; x < 14; ++x) roof.set_tile(x, 3, Tile::WallMid);
+  s = at(roof, 10, 1);
+  step(roof, s, move::kJump);
+  step(roof, s, move::kNone);
+  CHECK(s.y == 2.0f);
+  CHECK(s.vy == 0.0f);
   // A wall stops the agent flush (x + 1 = the wall's column), zeroing vx.
   level.set_tile(15, 1, Tile::WallMid);
   s = at(level, 13.7f, 1, 0.5f);
