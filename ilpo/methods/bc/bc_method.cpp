@@ -83,6 +83,8 @@ void BcMethod::train_offline() {
 }
 
 torch::Tensor BcMethod::greedy_actions(const torch::Tensor& raw_states) {
+  // After training, the trainer's prediction (the hand-written forward pass where it has one).
+  if (trainer_) return trainer_->predict({raw_states}).to(torch::kCPU);
   torch::NoGradGuard no_grad;
   return policy_->forward(raw_states).argmax(1).to(torch::kCPU);
 }

@@ -94,8 +94,9 @@ BcoMethod::BcoMethod(BcoOptions options, envs::EnvSpec spec, data::TransitionSpl
 }
 
 torch::Tensor BcoMethod::greedy_actions(const torch::Tensor& raw_states) {
-  torch::NoGradGuard no_grad;
-  return policy_->forward(raw_states).argmax(1).to(torch::kCPU);
+  // The trainer's prediction: the hand-written forward pass where it trains with one (about 5
+  // us a row instead of LibTorch's 30-50 us per call, which evaluation pays at every step).
+  return policy_trainer_->predict({raw_states}).to(torch::kCPU);
 }
 
 int BcoMethod::act_online(const envs::Env&, const envs::Observation& observation) {
