@@ -44,10 +44,12 @@ void VectorEnv::copy_observation(int i, const Observation& obs) {
     std::memcpy(batch_.pixels.data() + i * obs_size_, obs.pixels.data(), obs_size_);
 }
 
-void VectorEnv::reset(uint64_t seed) {
+void VectorEnv::reset(std::optional<uint64_t> seed) {
   run_parallel([&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
-      envs_[i]->reset(seed + static_cast<uint64_t>(i), results_[i].observation);
+      const auto copy_seed =
+          seed ? std::optional<uint64_t>(*seed + static_cast<uint64_t>(i)) : std::nullopt;
+      envs_[i]->reset(copy_seed, results_[i].observation);
       copy_observation(i, results_[i].observation);
       running_return_[i] = 0.0;
       rewards_[i] = 0.0;

@@ -14,6 +14,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -37,7 +38,8 @@ class VectorEnv {
   const EnvSpec& spec() const { return envs_.front()->spec(); }
   int size() const { return static_cast<int>(envs_.size()); }
 
-  void reset(uint64_t seed);
+  /// Copy i is reset with seed + i; without a seed every copy continues its own RNG stream.
+  void reset(std::optional<uint64_t> seed);
   /// `actions` has one entry per copy.
   void step(const std::vector<int>& actions);
 
