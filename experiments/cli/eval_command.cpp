@@ -1,14 +1,13 @@
-// `ilpo eval CHECKPOINT --env NAME --episodes N`: greedy episodes of a saved ILPO policy.
+// `ilpo eval CHECKPOINT --env NAME --episodes N`: greedy episodes of any method's saved policy
+// (methods::load_policy: ILPO's step 2, BC, BCO, LAPO, or a plug-in method's).
 #include <cstdio>
 
 #include "base/input_error.h"
 #include "envs/registry.h"
-#include "experiments/cli/checkpoint_path.h"
 #include "experiments/cli/cli_checks.h"
 #include "experiments/cli/commands.h"
 #include "ilpo/eval/greedy_eval.h"
-#include "ilpo/methods/ilpo/checkpoint_policy.h"
-#include "ilpo/methods/ilpo/ilpo_method.h"
+#include "ilpo/methods/saved_policy.h"
 
 namespace ilpo::cli {
 
@@ -24,15 +23,14 @@ struct EvalArgs {
 };
 
 void run_eval(const EvalArgs& args) {
-  const std::string path =
-      checkpoint_path(args.checkpoint, methods::IlpoMethod::kStep2CheckpointFile);
   const envs::EnvParams params = envs::parse_env_params(args.env_params);
   const envs::VectorEnv::Factory make = [&] { return envs::make_env(args.env, params); };
-  methods::CheckpointPolicy policy(path, make()->spec(), args.device);
-  const auto result = eval::evaluate_greedy(policy, make, {args.episodes, args.seed, 1});
-  std::printf("%s on %s: return %.2f ± %.2f over %d episodes (seeds %llu..%llu)\n", path.c_str(),
-              args.env.c_str(), result.mean, result.std, result.episodes,
-              static_cast<unsigned long long>(args.seed),
+  const auto policy = methods::load_policy(args.checkpoint, args.device);
+  policy->check_fits(make()->spec());
+  const auto result = eval::evaluate_greedy(*policy, make, {args.episodes, args.seed, 1});
+  std::printf("%s (%s) on %s: return %.2f ± %.2f over %d episodes (seeds %llu..%llu)\n",
+              policy->path().c_str(), policy->method().c_str(), args.env.c_str(), result.mean,
+              result.std, result.episodes, static_cast<unsigned long long>(args.seed),
               static_cast<unsigned long long>(args.seed + args.episodes - 1));
 }
 
@@ -41,8 +39,9 @@ void run_eval(const EvalArgs& args) {
 void add_eval_command(CLI::App& app) {
   auto args = std::make_shared<EvalArgs>();
   auto* cmd =
-      app.add_subcommand("eval", "greedy episodes of a saved ILPO policy (step-2 checkpoint)");
-  cmd->add_option("checkpoint", args->checkpoint, "ilpo_step2.pt, or a run's seed_S directory")
+      app.add_subcommand("eval", "greedy episodes of a saved policy (any method's checkpoint)");
+  cmd->add_option("checkpoint", args->checkpoint,
+                  "ilpo_step2.pt, bc.pt, bco.pt, lapo.pt, or a run's seed_S directory")
       ->required();
   cmd->add_option("--env", args->env, "environment name")->required();
   cmd->add_option("--env-param", args->env_params, "key=value,... environment parameters");

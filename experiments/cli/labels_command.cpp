@@ -14,9 +14,9 @@
 
 #include "base/input_error.h"
 #include "envs/registry.h"
-#include "experiments/cli/checkpoint_path.h"
 #include "experiments/cli/cli_checks.h"
 #include "experiments/cli/commands.h"
+#include "ilpo/checkpoint/checkpoint_path.h"
 #include "ilpo/common/device.h"
 #include "ilpo/common/observation_tensor.h"
 #include "ilpo/methods/ilpo/checkpoint_policy.h"
@@ -120,7 +120,7 @@ void play_oracle(nets::LatentModelImpl& model, envs::Env& env, uint64_t seed,
 
 void run_labels(const LabelsArgs& args) {
   const std::string path =
-      checkpoint_path(args.checkpoint, methods::IlpoMethod::kStep1CheckpointFile);
+      checkpoint::checkpoint_path(args.checkpoint, methods::IlpoMethod::kStep1CheckpointFile);
   const methods::LabelDistance distance = methods::parse_label_distance(args.distance);
   const torch::Device device = common::resolve_device(args.device);
   auto env = envs::make_env(args.env, envs::parse_env_params(args.env_params));

@@ -13,12 +13,12 @@
 
 #include <torch/torch.h>
 
-#include "envs/env_spec.h"
+#include "base/atomic_file.h"
 #include "base/input_error.h"
-#include "experiments/cli/checkpoint_path.h"
+#include "envs/env_spec.h"
 #include "experiments/cli/cli_checks.h"
 #include "experiments/cli/commands.h"
-#include "base/atomic_file.h"
+#include "ilpo/checkpoint/checkpoint_path.h"
 #include "ilpo/data/image_subset.h"
 #include "ilpo/methods/ilpo/ilpo_checkpoint.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
@@ -63,7 +63,7 @@ void run_predictions(const PredictionsArgs& args) {
   if (std::filesystem::path(args.out).extension() != ".png")
     throw InputError("predictions: --out " + args.out + " must name a .png file");
   const std::string path =
-      checkpoint_path(args.checkpoint, methods::IlpoMethod::kStep1CheckpointFile);
+      checkpoint::checkpoint_path(args.checkpoint, methods::IlpoMethod::kStep1CheckpointFile);
   const torch::Device device(args.device);
   checkpoint::Step1Checkpoint loaded = checkpoint::load_step1(path, device);
   nets::LatentModelImpl& model = *loaded.model;

@@ -1,6 +1,6 @@
 // `ilpo envs render`: save a frame of an image environment, or record an episode of a policy
-// (the env's expert, random actions, or a saved ILPO policy) as a video or, without a usable
-// codec, as PNG frames.
+// (the env's expert, random actions, or any method's saved policy) as a video or, without a
+// usable codec, as PNG frames.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -11,16 +11,14 @@
 #include <string>
 #include <vector>
 
+#include "base/input_error.h"
 #include "envs/env_params.h"
 #include "envs/experts/expert.h"
-#include "base/input_error.h"
 #include "envs/random.h"
 #include "envs/registry.h"
-#include "experiments/cli/checkpoint_path.h"
 #include "experiments/cli/cli_checks.h"
 #include "experiments/cli/commands.h"
-#include "ilpo/methods/ilpo/checkpoint_policy.h"
-#include "ilpo/methods/ilpo/ilpo_method.h"
+#include "ilpo/methods/saved_policy.h"
 
 namespace ilpo::cli {
 
@@ -133,12 +131,12 @@ void run_render(const RenderArgs& args) {
     const auto experts = envs::expert_names(args.env);
     policy = experts.empty() ? "random" : experts.front();
   }
-  // A path on disk is a saved ILPO policy (a step-2 checkpoint or a run's seed directory).
-  std::unique_ptr<methods::CheckpointPolicy> saved;
+  // A path on disk is a saved policy (a checkpoint or a run's seed directory).
+  std::unique_ptr<methods::SavedPolicy> saved;
   std::unique_ptr<envs::Expert> expert;
   if (std::filesystem::exists(policy)) {
-    saved = std::make_unique<methods::CheckpointPolicy>(
-        checkpoint_path(policy, methods::IlpoMethod::kStep2CheckpointFile), env->spec());
+    saved = methods::load_policy(policy);
+    saved->check_fits(env->spec());
   } else if (policy != "random") {
     expert = envs::make_expert(policy, env->spec());
   }
@@ -194,8 +192,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--video", args->video,
                   "video file (.mp4, .avi) of one episode; PNG frames if no codec opens");
   cmd->add_option("--policy", args->policy,
-                  "who plays the video: an expert name, 'random', or a saved ILPO policy "
-                  "(ilpo_step2.pt or a run's seed_S directory; default: the env's expert)");
+                  "who plays the video: an expert name, 'random', or a saved policy (a "
+                  "checkpoint such as ilpo_step2.pt or bc.pt, or a run's seed_S directory; "
+                  "default: the env's expert)");
   cmd->add_option("--scale", args->scale, "enlarge frames by this integer factor")
       ->check(CLI::Range(1, 16))
       ->capture_default_str();

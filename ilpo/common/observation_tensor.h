@@ -21,6 +21,13 @@ std::vector<int64_t> network_observation_shape(const envs::ObservationSpace& spa
 /// one env's observation with rows = 1). Copies into a new float tensor on `device`.
 torch::Tensor observation_tensor(const envs::Observation& observations, int64_t rows,
                                  const envs::ObservationSpace& space, const torch::Device& device);
+/// The same from raw memory: `rows` observations of `space`'s dtype (float32 or uint8) at
+/// `data` (a saved policy acting on a caller's buffer, e.g. a numpy array).
+torch::Tensor observation_tensor(const void* data, int64_t rows,
+                                 const envs::ObservationSpace& space, const torch::Device& device);
+/// Throws std::logic_error unless `observations` holds exactly `rows` observations of `space`.
+void check_observation_rows(const envs::Observation& observations, int64_t rows,
+                            const envs::ObservationSpace& space);
 
 /// Writes `actions` (N int64 actions, on any device) into `out`, resized to N: what every
 /// method's act_greedy hands back to the evaluation's VectorEnv.

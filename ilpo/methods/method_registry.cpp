@@ -38,6 +38,15 @@ void MethodRegistry::add(MethodRegistration r) {
     throw std::logic_error("method '" + r.name + "' declares options without a reader (bind)");
   if (static_cast<bool>(r.can_train_offline_jointly) != static_cast<bool>(r.train_offline_jointly))
     throw std::logic_error("method '" + r.name + "': joint offline training needs both functions");
+  const bool saves_policy = !r.policy_file.empty();
+  if (saves_policy != !r.policy_format.empty() || saves_policy != static_cast<bool>(r.load_policy))
+    throw std::logic_error("method '" + r.name +
+                           "': a saved policy needs its file, its format and its loader");
+  for (const auto& other : registrations_)
+    if (saves_policy &&
+        (other.policy_format == r.policy_format || other.policy_file == r.policy_file))
+      throw std::logic_error("method '" + r.name + "': policy file or format of '" + other.name +
+                             "'");
   registrations_.push_back(std::move(r));
 }
 

@@ -30,6 +30,8 @@ struct TransitionSplit;
 
 namespace ilpo::methods {
 
+class SavedPolicy;  // saved_policy.h
+
 /// What a method learns from, which decides whether a run loads demonstrations at all.
 enum class DemonstrationUse {
   None,              ///< random, expert
@@ -117,6 +119,15 @@ struct MethodRegistration {
   std::function<std::map<uint64_t, std::string>(const std::any& options,
                                                 const JointOfflineRequest&)>
       train_offline_jointly;
+
+  /// The policy save_checkpoint writes, for `ilpo eval`, `ilpo envs render --policy` and the
+  /// Python bridge (methods::load_policy, saved_policy.h): its file in a seed's folder, the
+  /// format tag inside the file that names the method, and a loader that acts from it (on a
+  /// device: "cpu", "cuda"; throws InputError). All three, or none for methods that save nothing.
+  std::string policy_file;
+  std::string policy_format;
+  std::function<std::unique_ptr<SavedPolicy>(const std::string& path, const std::string& device)>
+      load_policy;
 
   /// Declares the section from `keys`; `common(Options&, const CommonSettings&)` copies the
   /// shared settings into the struct.

@@ -7,8 +7,8 @@
 #include <torch/torch.h>
 #include <catch2/catch.hpp>
 
-#include "core_test_utils.h"
 #include "base/input_error.h"
+#include "core_test_utils.h"
 #include "envs/registry.h"
 #include "envs/vector_env.h"
 #include "ilpo/data/collect.h"
@@ -20,6 +20,7 @@
 #include "ilpo/methods/ilpo/checkpoint_policy.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
 #include "ilpo/methods/ilpo/step1_trainer.h"
+#include "ilpo/methods/saved_policy.h"
 
 using namespace ilpo;
 namespace fs = std::filesystem;
@@ -123,7 +124,10 @@ TEST_CASE("ILPO with conv networks streams step 1 and acts on CoinRun pixels", "
 
   // The saved policy acts on pixels as the method does (what `ilpo eval` plays).
   ilpo.save_checkpoint(dir.path().string());
-  methods::CheckpointPolicy saved(dir / methods::IlpoMethod::kStep2CheckpointFile, env->spec());
+  const auto loaded = methods::load_policy(dir.path().string());
+  methods::SavedPolicy& saved = *loaded;
+  CHECK(saved.method() == "ilpo");
+  saved.check_fits(env->spec());
   envs::VectorEnv vec([] { return envs::make_env("CoinRun", kCoinRun64); },
                       envs::VectorEnvOptions{3, 1});
   vec.reset(21);
@@ -133,9 +137,7 @@ TEST_CASE("ILPO with conv networks streams step 1 and acts on CoinRun pixels", "
   CHECK(from_checkpoint == from_method);
   const int single = saved.act_online(*env, obs);
   CHECK((single >= 0 && single < env->spec().num_actions));
-  CHECK_THROWS_AS(methods::CheckpointPolicy(dir / methods::IlpoMethod::kStep2CheckpointFile,
-                                            envs::make_env("CartPole-v1")->spec()),
-                  InputError);
+  CHECK_THROWS_AS(saved.check_fits(envs::make_env("CartPole-v1")->spec()), InputError);
 
   // Vector networks on images, and image networks on vectors, are refused.
   o.net_kind = nets::NetKind::Mlp;
@@ -172,6 +174,20 @@ TEST_CASE("BC and BCO with conv networks learn from CoinRun pixels and act on th
   REQUIRE(bc.epoch_losses().size() == 2);
   CHECK(std::isfinite(bc.epoch_losses().back()));
   greedy_in_range(bc);
+  // The saved conv policies act as the methods do (load_policy rebuilds them from the file).
+  auto saved_acts_alike = [&](methods::Method& method, const std::string& sub) {
+    const std::string saved_dir = dir / sub;
+    std::filesystem::create_directories(saved_dir);
+    method.save_checkpoint(saved_dir);
+    const auto saved = methods::load_policy(saved_dir);
+    saved->check_fits(spec);
+    vec.reset(32);
+    std::vector<int> from_method, from_file;
+    method.act_greedy(vec, from_method);
+    saved->act_greedy(vec, from_file);
+    CHECK(from_file == from_method);
+  };
+  saved_acts_alike(bc, "bc");
   bc_options.normalize = true;  // standardising pixels is refused, as for ILPO
   CHECK_THROWS_AS(methods::BcMethod(bc_options, spec, {demos.train, demos.train}), InputError);
 
@@ -201,4 +217,5 @@ TEST_CASE("BC and BCO with conv networks learn from CoinRun pixels and act on th
   CHECK(test::metric(bco.metrics(), "bco_iterations") == 2);
   CHECK(std::isfinite(test::metric(bco.metrics(), "bco_inverse_loss")));
   greedy_in_range(bco);
+  saved_acts_alike(bco, "bco");
 }

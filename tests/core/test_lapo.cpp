@@ -7,12 +7,13 @@
 #include <torch/torch.h>
 #include <catch2/catch.hpp>
 
-#include "core_test_utils.h"
 #include "base/input_error.h"
+#include "core_test_utils.h"
 #include "envs/registry.h"
 #include "envs/vector_env.h"
 #include "ilpo/methods/lapo/lapo_method.h"
 #include "ilpo/methods/lapo/vector_quantizer.h"
+#include "ilpo/methods/saved_policy.h"
 
 using namespace ilpo;
 using Catch::Matchers::Contains;
@@ -227,4 +228,10 @@ TEST_CASE("LAPO runs a short online phase and saves lapo.pt", "[lapo]") {
     torch::serialize::InputArchive sub;
     CHECK_NOTHROW(archive.read(part, sub));
   }
+  // The file alone rebuilds the acting networks: the saved policy acts as the method does.
+  const auto saved = methods::load_policy(file.string());
+  CHECK(saved->method() == "lapo");
+  std::vector<int> from_file;
+  saved->act_greedy(vec, from_file);
+  CHECK(from_file == actions);
 }

@@ -13,7 +13,7 @@
 #include "ilpo/common/device.h"
 #include "ilpo/common/observation_tensor.h"
 #include "ilpo/common/seeding.h"
-#include "ilpo/methods/common/module_checkpoint.h"
+#include "ilpo/methods/bc/bc_checkpoint.h"
 #include "ilpo/methods/observation_fit.h"
 #include "ilpo/seed_streams.h"
 
@@ -108,8 +108,7 @@ std::vector<Metric> BcMethod::metrics() const {
 
 void BcMethod::save_checkpoint(const std::string& dir) const {
   if (!trained_) return;
-  save_modules((std::filesystem::path(dir) / kCheckpointFile).string(),
-               {{"policy", policy_.ptr()}});
+  save_bc_checkpoint((std::filesystem::path(dir) / kCheckpointFile).string(), policy_);
 }
 
 }  // namespace ilpo::methods

@@ -1,5 +1,6 @@
 // Behavioral Cloning's registration: its config section `bc` and its factory.
 
+#include "ilpo/methods/bc/bc_checkpoint.h"
 #include "ilpo/methods/bc/bc_method.h"
 #include "ilpo/methods/registration_helpers.h"
 
@@ -24,6 +25,9 @@ void register_bc_method(MethodRegistry& registry) {
   r.bind(keys, copy_common_settings<O>);
   r.validate = validate_options_and_observations<O>("bc");
   r.make = make_from_demonstrations<BcMethod, O>();
+  r.policy_file = BcMethod::kCheckpointFile;
+  r.policy_format = kBcCheckpointFormat;
+  r.load_policy = load_bc_policy;
   registry.add(std::move(r));
 }
 

@@ -10,7 +10,7 @@
 #include "ilpo/common/device.h"
 #include "ilpo/common/observation_tensor.h"
 #include "ilpo/common/seeding.h"
-#include "ilpo/methods/common/module_checkpoint.h"
+#include "ilpo/methods/bco/bco_checkpoint.h"
 #include "ilpo/methods/observation_fit.h"
 #include "ilpo/seed_streams.h"
 
@@ -187,8 +187,7 @@ std::vector<Metric> BcoMethod::metrics() const {
 
 void BcoMethod::save_checkpoint(const std::string& dir) const {
   if (iterations_ == 0) return;  // nothing learned yet
-  save_modules((std::filesystem::path(dir) / kCheckpointFile).string(),
-               {{"policy", policy_.ptr()}, {"inverse_dynamics", inverse_.ptr()}});
+  save_bco_checkpoint((std::filesystem::path(dir) / kCheckpointFile).string(), policy_, inverse_);
 }
 
 }  // namespace ilpo::methods

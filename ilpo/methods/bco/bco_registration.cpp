@@ -1,5 +1,6 @@
 // BCO's registration: its config section `bco` and its factory.
 
+#include "ilpo/methods/bco/bco_checkpoint.h"
 #include "ilpo/methods/bco/bco_method.h"
 #include "ilpo/methods/registration_helpers.h"
 
@@ -34,6 +35,9 @@ void register_bco_method(MethodRegistry& registry) {
   r.bind(keys, copy_common_settings<O>);
   r.validate = validate_options_and_observations<O>("bco");
   r.make = make_from_demonstrations<BcoMethod, O>();
+  r.policy_file = BcoMethod::kCheckpointFile;
+  r.policy_format = kBcoCheckpointFormat;
+  r.load_policy = load_bco_policy;
   registry.add(std::move(r));
 }
 

@@ -2,10 +2,9 @@
 
 #include <stdexcept>
 
-#include "base/input_error.h"
 #include "ilpo/common/device.h"
-#include "ilpo/common/observation_tensor.h"
 #include "ilpo/methods/ilpo/latent_labeling.h"
+#include "ilpo/methods/saved_policy_network.h"
 
 namespace ilpo::methods {
 
@@ -38,40 +37,16 @@ torch::Tensor greedy_ilpo_actions(nets::LatentModelImpl& model, nets::ActionRema
   return actions;
 }
 
-CheckpointPolicy::CheckpointPolicy(const std::string& step2_path, envs::EnvSpec spec,
-                                   const std::string& device)
-    : spec_(std::move(spec)), device_(common::parse_device(device)) {
-  checkpoint_ = checkpoint::load_step2(step2_path, device_);
-  torch::NoGradGuard no_grad;
-  // One blank observation through both networks: a checkpoint of another env's shape fails here.
-  std::vector<int64_t> probe_shape{1};
-  for (int64_t d : common::network_observation_shape(spec_.observation_space))
-    probe_shape.push_back(d);
-  const auto probe = torch::zeros(probe_shape, torch::kFloat32).to(device_);
-  torch::Tensor logits;
-  try {
-    logits = ilpo_action_scores(*checkpoint_.model, *checkpoint_.remap, probe, checkpoint_.acting);
-  } catch (const std::exception&) {  // c10::Error and shape checks of the modules
-    throw InputError(step2_path + ": checkpoint does not fit " + spec_.name + "'s observations");
-  }
-  if (logits.size(1) != spec_.num_actions)
-    throw InputError(step2_path + ": checkpoint has " + std::to_string(logits.size(1)) +
-                     " actions, " + spec_.name + " has " + std::to_string(spec_.num_actions));
-}
-
-int CheckpointPolicy::act_online(const envs::Env&, const envs::Observation& observation) {
-  const auto s = common::observation_tensor(observation, 1, spec_.observation_space, device_);
-  return static_cast<int>(greedy_ilpo_actions(*checkpoint_.model, *checkpoint_.remap, s,
-                                              checkpoint_.acting, checkpoint_.memory.get())
-                              .item<int64_t>());
-}
-
-void CheckpointPolicy::act_greedy(envs::VectorEnv& envs, std::vector<int>& actions) {
-  const auto s = common::observation_tensor(envs.observations(), envs.size(),
-                                            spec_.observation_space, device_);
-  const torch::Tensor a = greedy_ilpo_actions(*checkpoint_.model, *checkpoint_.remap, s,
-                                              checkpoint_.acting, checkpoint_.memory.get());
-  common::copy_actions(a, actions);
+std::unique_ptr<SavedPolicy> load_ilpo_policy(const std::string& step2_path,
+                                              const std::string& device) {
+  const c10::Device on = common::parse_device(device);
+  const auto c =
+      std::make_shared<checkpoint::Step2Checkpoint>(checkpoint::load_step2(step2_path, on));
+  return make_saved_policy("ilpo", step2_path, c->model->options().observation_shape,
+                           c->remap->options().num_actions, on, [c](const torch::Tensor& s) {
+                             return greedy_ilpo_actions(*c->model, *c->remap, s, c->acting,
+                                                        c->memory.get());
+                           });
 }
 
 }  // namespace ilpo::methods

@@ -1,15 +1,16 @@
 #pragma once
 /// ILPO's greedy policy (LatentActing: a = argmax π_ξ(a | argmax π(z|s), s), or the argmax of
-/// Σ_z π(z|s) π_ξ(a | z, s)), as free functions shared by the learning method and by
-/// CheckpointPolicy, which acts from a saved step-2 checkpoint as the run that saved it did
-/// (`ilpo eval`), with its outcome memory when it had one. CheckpointPolicy only acts: it does not
-/// learn.
+/// Σ_z π(z|s) π_ξ(a | z, s)), as free functions shared by the learning method and by the saved
+/// policy of a step-2 checkpoint, which acts as the run that saved it did (`ilpo eval`), with its
+/// outcome memory when it had one.
 
+#include <memory>
 #include <string>
 
 #include "envs/env_spec.h"
 #include "ilpo/methods/ilpo/ilpo_checkpoint.h"
 #include "ilpo/methods/method.h"
+#include "ilpo/methods/saved_policy.h"
 
 namespace ilpo::methods {
 
@@ -23,21 +24,9 @@ torch::Tensor greedy_ilpo_actions(nets::LatentModelImpl& model, nets::ActionRema
                                   const torch::Tensor& raw_states, LatentActing acting,
                                   const OutcomeMemory* memory = nullptr);
 
-class CheckpointPolicy : public Method {
- public:
-  /// Throws ilpo::InputError when the checkpoint cannot be read or does not fit `spec`.
-  CheckpointPolicy(const std::string& step2_path, envs::EnvSpec spec,
-                   const std::string& device = "cpu");
-  std::string name() const override { return "ilpo-checkpoint"; }
-  bool learns_online() const override { return false; }
-  int act_online(const envs::Env& env, const envs::Observation& observation) override;
-  void observe_online(const OnlineTransition&) override {}
-  void act_greedy(envs::VectorEnv& envs, std::vector<int>& actions) override;
-
- private:
-  envs::EnvSpec spec_;
-  checkpoint::Step2Checkpoint checkpoint_;
-  c10::Device device_;
-};
+/// A step-2 checkpoint (ilpo_step2.pt) as load_policy returns it (MethodRegistration::
+/// load_policy). Throws ilpo::InputError when it cannot be read.
+std::unique_ptr<SavedPolicy> load_ilpo_policy(const std::string& step2_path,
+                                              const std::string& device);
 
 }  // namespace ilpo::methods

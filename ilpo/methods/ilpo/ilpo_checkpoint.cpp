@@ -9,103 +9,13 @@
 #include <torch/torch.h>
 
 #include "base/input_error.h"
-#include "ilpo/checkpoint/archive_file.h"
+#include "ilpo/checkpoint/checkpoint_format.h"
 
 namespace ilpo::checkpoint {
 namespace {
 
-constexpr int64_t kVersion = 1;
-constexpr const char* kStep1Format = "ilpo.step1";
-constexpr const char* kStep2Format = "ilpo.step2";
-
 using torch::serialize::InputArchive;
 using torch::serialize::OutputArchive;
-
-// --- reading values back with errors that name the file and the key
-
-struct Reader {
-  InputArchive& archive;
-  const std::string& path;
-
-  c10::IValue value(const std::string& key) {
-    c10::IValue v;
-    if (!archive.try_read(key, v)) throw InputError(path + ": checkpoint lacks '" + key + "'");
-    return v;
-  }
-  /// `key`'s value, which must pass `is_type` (a damaged file can hold anything under a key).
-  template <typename IsType>
-  c10::IValue typed(const std::string& key, IsType is_type, const char* expected) {
-    c10::IValue v = value(key);
-    if (!is_type(v))
-      throw InputError(path + ": damaged checkpoint: '" + key + "' is not " + expected);
-    return v;
-  }
-  /// For keys added after version 1: files written before them hold `fallback`'s behaviour.
-  template <typename IsType>
-  std::optional<c10::IValue> typed_or_none(const std::string& key, IsType is_type,
-                                           const char* expected) {
-    c10::IValue v;
-    if (!archive.try_read(key, v)) return std::nullopt;
-    if (!is_type(v))
-      throw InputError(path + ": damaged checkpoint: '" + key + "' is not " + expected);
-    return v;
-  }
-  static bool is_int(const c10::IValue& v) { return v.isInt(); }
-  static bool is_real(const c10::IValue& v) { return v.isDouble(); }
-  static bool is_bool(const c10::IValue& v) { return v.isBool(); }
-  static bool is_string(const c10::IValue& v) { return v.isString(); }
-
-  int64_t integer(const std::string& key) { return typed(key, is_int, "an integer").toInt(); }
-  double real(const std::string& key) { return typed(key, is_real, "a number").toDouble(); }
-  bool boolean(const std::string& key) { return typed(key, is_bool, "a boolean").toBool(); }
-  std::string string(const std::string& key) {
-    return typed(key, is_string, "a string").toStringRef();
-  }
-  bool boolean_or(const std::string& key, bool fallback) {
-    const auto v = typed_or_none(key, is_bool, "a boolean");
-    return v ? v->toBool() : fallback;
-  }
-  int64_t integer_or(const std::string& key, int64_t fallback) {
-    const auto v = typed_or_none(key, is_int, "an integer");
-    return v ? v->toInt() : fallback;
-  }
-  double real_or(const std::string& key, double fallback) {
-    const auto v = typed_or_none(key, is_real, "a number");
-    return v ? v->toDouble() : fallback;
-  }
-  std::string string_or(const std::string& key, const std::string& fallback) {
-    const auto v = typed_or_none(key, is_string, "a string");
-    return v ? v->toStringRef() : fallback;
-  }
-  std::vector<int64_t> ints(const std::string& key) {
-    return typed(
-               key, [](const c10::IValue& v) { return v.isIntList(); }, "a list of integers")
-        .toIntVector();
-  }
-  /// A tensor whose stored bytes cover its shape.
-  torch::Tensor tensor(const std::string& key) {
-    torch::Tensor t = typed(
-                          key, [](const c10::IValue& v) { return v.isTensor(); }, "a tensor")
-                          .toTensor();
-    check_tensor(t, path, key);
-    return t;
-  }
-  InputArchive nested(const std::string& key) {
-    InputArchive sub;
-    if (!archive.try_read(key, sub)) throw InputError(path + ": checkpoint lacks '" + key + "'");
-    return sub;
-  }
-};
-
-/// Runs `read`, reporting any error it meets other than ilpo::InputError as a damaged `path`.
-template <typename Read>
-auto reading(const std::string& path, Read read) {
-  try {
-    return read();
-  } catch (...) {
-    rethrow_as_damaged(path, "damaged checkpoint");
-  }
-}
 
 // --- the outcome memory <-> an archive: its thresholds and its rows as tensors
 
@@ -165,21 +75,6 @@ OutputArchive write_options(const nets::LatentModelOptions& o) {
   a.write("state_action_layer", o.state_action_layer);
   a.write("skip_connections", o.skip_connections);
   return a;
-}
-
-/// Network sizes a damaged file could set to anything: each must be a plausible layer width.
-void check_sizes(const Reader& r, const std::string& what, std::initializer_list<int64_t> sizes,
-                 const std::vector<int64_t>& observation_shape) {
-  constexpr int64_t kMaxWidth = int64_t{1} << 20;
-  bool ok = !observation_shape.empty() && observation_shape.size() <= 3;
-  int64_t observation_size = 1;
-  for (const int64_t d : observation_shape) {
-    ok = ok && d >= 1 && d <= kMaxWidth;
-    if (ok) observation_size *= d;
-  }
-  ok = ok && observation_size <= (int64_t{1} << 26);
-  for (const int64_t size : sizes) ok = ok && size >= 0 && size <= kMaxWidth;
-  if (!ok) throw InputError(r.path + ": damaged checkpoint: '" + what + "' holds impossible sizes");
 }
 
 nets::LatentModelOptions read_latent_options(Reader r) {
@@ -277,22 +172,6 @@ methods::Step1Summary read_summary(Reader r) {
 
 // --- files
 
-InputArchive open(const std::string& path, const std::string& format) {
-  InputArchive archive = load_archive_file(path);
-  Reader r{archive, path};
-  c10::IValue tag;
-  if (!archive.try_read("format", tag) || !tag.isString())
-    throw InputError(path + ": not an ilpo checkpoint (no format tag)");
-  if (tag.toStringRef() != format)
-    throw InputError(path + ": checkpoint format is '" + tag.toStringRef() + "', expected '" +
-                     format + "'");
-  const int64_t version = r.integer("version");
-  if (version != kVersion)
-    throw InputError(path + ": checkpoint version " + std::to_string(version) +
-                     " (this build reads version " + std::to_string(kVersion) + ")");
-  return archive;
-}
-
 void write_step1_parts(OutputArchive& root, const nets::LatentModel& model,
                        const methods::Step1Summary& summary) {
   OutputArchive options = write_options(model->options());
@@ -304,40 +183,6 @@ void write_step1_parts(OutputArchive& root, const nets::LatentModel& model,
   root.write("step1_summary", s);
 }
 
-/// Loads `key`'s weights into `module`, which was built from the checkpoint's options. LibTorch
-/// would take a stored tensor of any shape or type: each must be what the module was built with.
-template <typename ModuleHolder>
-void load_weights(ModuleHolder& module, Reader& r, const std::string& key) {
-  InputArchive weights = r.nested(key);
-  struct Expected {
-    std::string name;
-    std::vector<int64_t> shape;
-    torch::ScalarType dtype;
-  };
-  std::vector<Expected> expected;
-  for (const auto& p : module->named_parameters())
-    expected.push_back({p.key(), p.value().sizes().vec(), p.value().scalar_type()});
-  for (const auto& b : module->named_buffers())
-    expected.push_back({b.key(), b.value().sizes().vec(), b.value().scalar_type()});
-  try {
-    module->load(weights);
-  } catch (const c10::Error& e) {
-    throw InputError(r.path + ": '" + key +
-                     "' does not match its options: " + e.what_without_backtrace());
-  }
-  auto loaded = module->named_parameters();
-  for (const auto& b : module->named_buffers()) loaded.insert(b.key(), b.value());
-  for (const Expected& e : expected) {
-    const std::string entry = key + "." + e.name;
-    const torch::Tensor* t = loaded.find(e.name);
-    if (t == nullptr || t->sizes().vec() != e.shape || t->scalar_type() != e.dtype)
-      throw InputError(r.path + ": damaged checkpoint: '" + entry + "' is not the " +
-                       c10::toString(e.dtype) + " tensor of shape " +
-                       c10::str(c10::IntArrayRef(e.shape)) + " its options give");
-    check_tensor(*t, r.path, entry);
-  }
-}
-
 Step1Checkpoint read_step1_parts(InputArchive& root, const std::string& path,
                                  const c10::Device& device) {
   Reader r{root, path};
@@ -345,7 +190,7 @@ Step1Checkpoint read_step1_parts(InputArchive& root, const std::string& path,
   InputArchive summary = r.nested("step1_summary");
   Step1Checkpoint c;
   c.model = nets::LatentModel(read_latent_options(Reader{options, path}));
-  load_weights(c.model, r, "latent_model");
+  load_weights(*c.model, r, "latent_model");
   c.model->to(device);
   c.model->eval();
   c.summary = read_summary(Reader{summary, path});
@@ -357,15 +202,14 @@ Step1Checkpoint read_step1_parts(InputArchive& root, const std::string& path,
 void save_step1(const std::string& path, const nets::LatentModel& model,
                 const methods::Step1Summary& summary) {
   OutputArchive root;
-  root.write("format", std::string(kStep1Format));
-  root.write("version", kVersion);
+  write_checkpoint_header(root, kStep1Format);
   write_step1_parts(root, model, summary);
   save_archive_atomically(root, path);
 }
 
 Step1Checkpoint load_step1(const std::string& path, const c10::Device& device) {
   return reading(path, [&] {
-    InputArchive root = open(path, kStep1Format);
+    InputArchive root = open_checkpoint(path, kStep1Format);
     return read_step1_parts(root, path, device);
   });
 }
@@ -375,8 +219,7 @@ void save_step2(const std::string& path, const nets::LatentModel& model,
                 int64_t remap_updates, methods::LatentActing acting,
                 const methods::OutcomeMemory* memory) {
   OutputArchive root;
-  root.write("format", std::string(kStep2Format));
-  root.write("version", kVersion);
+  write_checkpoint_header(root, kStep2Format);
   write_step1_parts(root, model, summary);
   OutputArchive options = write_options(remap->options());
   root.write("action_remap_options", options);
@@ -394,7 +237,7 @@ void save_step2(const std::string& path, const nets::LatentModel& model,
 
 Step2Checkpoint load_step2(const std::string& path, const c10::Device& device) {
   return reading(path, [&] {
-    InputArchive root = open(path, kStep2Format);
+    InputArchive root = open_checkpoint(path, kStep2Format);
     Step1Checkpoint step1 = read_step1_parts(root, path, device);
     Reader r{root, path};
     InputArchive options = r.nested("action_remap_options");
@@ -402,7 +245,7 @@ Step2Checkpoint load_step2(const std::string& path, const c10::Device& device) {
     c.model = step1.model;
     c.summary = step1.summary;
     c.remap = nets::ActionRemap(read_remap_options(Reader{options, path}));
-    load_weights(c.remap, r, "action_remap");
+    load_weights(*c.remap, r, "action_remap");
     c.remap->to(device);
     c.remap->eval();
     c.remap_updates = r.integer("remap_updates");

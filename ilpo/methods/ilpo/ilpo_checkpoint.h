@@ -19,6 +19,10 @@
 
 namespace ilpo::checkpoint {
 
+/// The format tags of the two files (checkpoint_format.h).
+constexpr const char* kStep1Format = "ilpo.step1";
+constexpr const char* kStep2Format = "ilpo.step2";
+
 /// A step-1 model (E_p, G, π, normalisation) and how it was trained.
 struct Step1Checkpoint {
   nets::LatentModel model{nullptr};

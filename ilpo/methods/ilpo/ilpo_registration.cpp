@@ -5,6 +5,7 @@
 
 #include "base/input_error.h"
 #include "ilpo/ensemble/train_step1_ensemble.h"
+#include "ilpo/methods/ilpo/checkpoint_policy.h"
 #include "ilpo/methods/ilpo/ilpo_checkpoint.h"
 #include "ilpo/methods/ilpo/ilpo_method.h"
 #include "ilpo/methods/registration_helpers.h"
@@ -162,6 +163,9 @@ void register_ilpo_method(MethodRegistry& registry) {
   r.check_saved_offline = [](const std::string& path) { checkpoint::load_step1(path); };
   r.can_train_offline_jointly = can_train_jointly;
   r.train_offline_jointly = train_jointly;
+  r.policy_file = IlpoMethod::kStep2CheckpointFile;
+  r.policy_format = checkpoint::kStep2Format;
+  r.load_policy = load_ilpo_policy;
   registry.add(std::move(r));
 }
 

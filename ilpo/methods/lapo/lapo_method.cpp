@@ -12,8 +12,8 @@
 #include "ilpo/common/device.h"
 #include "ilpo/common/observation_tensor.h"
 #include "ilpo/common/seeding.h"
-#include "ilpo/methods/common/module_checkpoint.h"
 #include "ilpo/methods/divergence.h"
+#include "ilpo/methods/lapo/lapo_checkpoint.h"
 #include "ilpo/methods/observation_fit.h"
 #include "ilpo/seed_streams.h"
 
@@ -28,6 +28,25 @@ int64_t lapo_state_dim(const envs::EnvSpec& spec) {
   const auto shape = common::network_observation_shape(spec.observation_space);
   if (shape.size() != 1) throw InputError("lapo: only vector observations are supported");
   return shape[0];
+}
+
+/// The networks' options, from the method's (built at construction, written with the checkpoint).
+LapoNetworkOptions network_options(const LapoOptions& o, int64_t state_dim, int64_t num_actions) {
+  LapoNetworkOptions n;
+  n.state_dim = state_dim;
+  n.num_actions = num_actions;
+  n.hidden = o.hidden;
+  n.decoder_hidden1 = o.decoder_hidden1;
+  n.decoder_hidden2 = o.decoder_hidden2;
+  n.decoder_reads_state = o.decoder_reads_state;
+  n.leak = o.leak;
+  n.quantizer.dim = o.latent_dim;
+  n.quantizer.num_codebooks = o.num_codebooks;
+  n.quantizer.codebook_size = o.codebook_size;
+  n.quantizer.commitment_cost = o.commitment_cost;
+  n.quantizer.ema = o.ema;
+  n.quantizer.ema_decay = o.ema_decay;
+  return n;
 }
 
 }  // namespace
@@ -66,20 +85,7 @@ LapoMethod::LapoMethod(LapoOptions options, envs::EnvSpec spec,
     diagnostic_actions_ = diag.actions.narrow(0, 0, rows).to(device_, torch::kInt64);
   }
 
-  LapoNetworkOptions n;
-  n.state_dim = state_dim_;
-  n.num_actions = spec_.num_actions;
-  n.hidden = options_.hidden;
-  n.decoder_hidden1 = options_.decoder_hidden1;
-  n.decoder_hidden2 = options_.decoder_hidden2;
-  n.decoder_reads_state = options_.decoder_reads_state;
-  n.leak = options_.leak;
-  n.quantizer.dim = options_.latent_dim;
-  n.quantizer.num_codebooks = options_.num_codebooks;
-  n.quantizer.codebook_size = options_.codebook_size;
-  n.quantizer.commitment_cost = options_.commitment_cost;
-  n.quantizer.ema = options_.ema;
-  n.quantizer.ema_decay = options_.ema_decay;
+  const LapoNetworkOptions n = network_options(options_, state_dim_, spec_.num_actions);
   inverse_ = LapoInverseModel(n);
   forward_ = LapoForwardModel(n);
   policy_ = LapoLatentPolicy(n);
@@ -348,11 +354,9 @@ std::vector<Metric> LapoMethod::metrics() const {
 
 void LapoMethod::save_checkpoint(const std::string& dir) const {
   if (!trained_) return;
-  save_modules((std::filesystem::path(dir) / kCheckpointFile).string(),
-               {{"inverse_model", inverse_.ptr()},
-                {"forward_model", forward_.ptr()},
-                {"latent_policy", policy_.ptr()},
-                {"decoder", decoder_.ptr()}});
+  save_lapo_checkpoint((std::filesystem::path(dir) / kCheckpointFile).string(),
+                       network_options(options_, state_dim_, spec_.num_actions),
+                       {inverse_, forward_, policy_, decoder_});
 }
 
 }  // namespace ilpo::methods

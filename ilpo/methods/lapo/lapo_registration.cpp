@@ -1,5 +1,6 @@
 // LAPO's registration: its config section `lapo` and its factory.
 
+#include "ilpo/methods/lapo/lapo_checkpoint.h"
 #include "ilpo/methods/lapo/lapo_method.h"
 #include "ilpo/methods/registration_helpers.h"
 
@@ -56,6 +57,9 @@ void register_lapo_method(MethodRegistry& registry) {
   r.bind(keys, copy_common_settings<O>);
   r.validate = validate_options_and_observations<O>("lapo");
   r.make = make_from_demonstrations<LapoMethod, O>();
+  r.policy_file = LapoMethod::kCheckpointFile;
+  r.policy_format = kLapoCheckpointFormat;
+  r.load_policy = load_lapo_policy;
   registry.add(std::move(r));
 }
 
