@@ -28,6 +28,7 @@ include(GNUInstallDirs)
 include(Dependencies)
 include(Warnings)
 include(Sanitizers)
+include(PythonBindings)
 
 # ilpo_envs: environments and experts, with base/ below them (the input-error type and atomic
 # file writing every layer uses). No LibTorch anywhere in it (fast to build, easy to reuse).
@@ -117,6 +118,11 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ilpoConfigVersion.c
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ilpoConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/ilpoConfigVersion.cmake
         DESTINATION ${ILPO_INSTALL_CMAKEDIR})
+
+# The Python module `ilpo` (python/): the environments and saved policies from Python.
+if(ILPO_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(ILPO_BUILD_TESTS)
   enable_testing()

@@ -15,6 +15,7 @@ packages=(
   nlohmann-json3-dev catch2 zlib1g-dev
   python3 python3-numpy python3-h5py python3-matplotlib  # interop tests and plots
   python3-torch                 # the PyTorch reference of scripts/bench_compare.sh
+  python3-dev pybind11-dev python3-pybind11  # the Python module `ilpo` (python/)
   slurm-wlm munge               # a local single-node Slurm for `ilpo sweep --slurm` (tests)
 )
 

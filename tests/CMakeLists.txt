@@ -3,18 +3,7 @@
 # asked for by tag (scripts/test.sh --slow).
 include(Catch)
 
-# The Python the tests run (tests/test_environment.h; $ILPO_PYTHON overrides it at test time, as
-# it does for the scripts, scripts/python_env.sh): Debian's /usr/bin/python3 when it has h5py.
-if(NOT ILPO_PYTHON)
-  execute_process(COMMAND /usr/bin/python3 -c "import h5py" RESULT_VARIABLE _ilpo_h5py
-                  OUTPUT_QUIET ERROR_QUIET)
-  if(_ilpo_h5py EQUAL 0)
-    set(_ilpo_python /usr/bin/python3)
-  else()
-    find_program(_ilpo_python NAMES python3)
-  endif()
-  set(ILPO_PYTHON "${_ilpo_python}" CACHE FILEPATH "Python with h5py, numpy, matplotlib for tests")
-endif()
+# The Python the tests run: ILPO_PYTHON (cmake/PythonBindings.cmake).
 
 add_library(ilpo_catch_main STATIC catch_main.cpp)
 target_link_libraries(ilpo_catch_main PUBLIC Catch2::Catch2)
@@ -44,6 +33,13 @@ if(TARGET ilpo_core)
   file(GLOB _core_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
   if(_core_tests)
     target_precompile_headers(test_core REUSE_FROM ilpo_core)
+    # With the Python bindings the libraries are -fPIC (cmake/PythonBindings.cmake); an
+    # executable would be -fPIE, and GCC refuses a precompiled header made with the other flag
+    # (every test source would parse LibTorch again). -fPIC code links into it all the same.
+    if(CMAKE_POSITION_INDEPENDENT_CODE)
+      set_property(TARGET test_core PROPERTY POSITION_INDEPENDENT_CODE OFF)
+      target_compile_options(test_core PRIVATE -fPIC)
+    endif()
   endif()
 endif()
 ilpo_add_test_suite(test_experiments experiments ilpo_experiments)
@@ -60,6 +56,22 @@ if(TARGET ilpo)
                    $<TARGET_FILE:ilpo> ${PROJECT_SOURCE_DIR}/configs/cartpole_ilpo.yaml)
   set_tests_properties(minari_real_both_ways
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()
+
+# The Python bridge (python/, tests/python/): bridge_test.py against the built module and the
+# `ilpo` binary; gymnasium_check_test.py runs Gymnasium's own check_env on every env where
+# Gymnasium is importable (installed, or from the folders ILPO_MINARI_REF names, as for the
+# Minari test) and exits 77 elsewhere, which CTest reports as skipped.
+if(TARGET _ilpo AND TARGET ilpo)
+  set(_ilpo_pythonpath "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+  add_test(NAME python_bridge
+           COMMAND ${ILPO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/bridge_test.py
+                   $<TARGET_FILE:ilpo>)
+  add_test(NAME python_gymnasium_check_env
+           COMMAND ${ILPO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/gymnasium_check_test.py)
+  set_tests_properties(python_bridge python_gymnasium_check_env PROPERTIES
+                       ENVIRONMENT "${_ilpo_pythonpath}" TIMEOUT 300 LABELS python)
+  set_tests_properties(python_gymnasium_check_env PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 # The install, as a researcher's own program uses it (tests/install/custom_method_test.sh):

@@ -40,6 +40,15 @@ echo "installed: $(du -sh "$prefix" | cut -f1) in $prefix ($((SECONDS - start)) 
 ! grep -qE "PRECOMPILE|UNITY|$src|$build" "$prefix"/lib/cmake/ilpo/ilpoTargets*.cmake ||
   fail "the exported targets name build-tree settings or paths"
 
+# The Python package, where the build has it: importable from the prefix alone.
+if [ -d "$build/python/ilpo" ]; then
+  site=$prefix/lib/python3/dist-packages
+  ls "$site"/ilpo/_ilpo*.so >/dev/null 2>&1 || fail "the Python package is not installed in $site"
+  (cd "$tmp" && PYTHONPATH=$site logged python "${ILPO_PYTHON:-/usr/bin/python3}" -c \
+    'import ilpo; env = ilpo.make("CartPole-v1"); env.reset(seed=0); env.step(0)')
+  echo "the installed Python package imports from $site"
+fi
+
 t=$SECONDS
 logged configure "$cmake" -S "$src/examples/custom_method" -B "$tmp/example" -G "$generator" \
   -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" \
