@@ -28,6 +28,11 @@ class PyPolicy {
       throw py::value_error(policy_->path() + ": act: observations of shape " +
                             shape_of(observations) + ", the policy reads " +
                             envs::shape_text(space.shape) + " (one) or B x that (a batch)");
+    // Images are bytes: a float image (say scaled to [0, 1]) would be truncated to zeros by a
+    // silent conversion, so it is refused; vectors of any real dtype are converted to float32.
+    if (space.dtype == envs::ObsDtype::UInt8 && !observations.dtype().is(py::dtype::of<uint8_t>()))
+      throw py::value_error(policy_->path() + ": act: the policy reads uint8 images, got dtype " +
+                            std::string(py::str(observations.dtype())));
     const int64_t rows = single ? 1 : observations.shape(0);
     std::vector<int> actions;
     if (space.dtype == envs::ObsDtype::Float32)

@@ -6,6 +6,7 @@
 // them stays valid for the object's life (copy=False hands out that view, overwritten by the next
 // step). Rewards and flags are always returned as fresh arrays, as Gymnasium's vector envs do.
 #include <cstring>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 
@@ -33,8 +34,11 @@ class PyVectorEnv {
   const envs::ObservationSpace& space() const { return spec().observation_space; }
   const void* batch() const { return observation_data(venv_->observations(), space()); }
 
+  // The GIL is released while the copies step, so two Python threads could step one object at
+  // once: `busy_` makes the second wait (taken without the GIL, so the first can finish).
   void reset(std::optional<uint64_t> seed) {
     py::gil_scoped_release release;
+    std::lock_guard<std::mutex> lock(busy_);
     venv_->reset(seed);
   }
 
@@ -51,6 +55,7 @@ class PyVectorEnv {
       actions_[static_cast<size_t>(i)] = static_cast<int>(a[i]);
     }
     py::gil_scoped_release release;
+    std::lock_guard<std::mutex> lock(busy_);
     venv_->step(actions_);
   }
 
@@ -76,6 +81,7 @@ class PyVectorEnv {
 
   std::unique_ptr<envs::VectorEnv> venv_;
   std::vector<int> actions_;
+  std::mutex busy_;
 };
 
 /// The batch as a numpy view owned by `self` (the Python object), or a copy of it.

@@ -228,6 +228,8 @@ class SavedPolicies(unittest.TestCase):
             with self.assertRaises(ValueError) as e:
                 policy.act(np.zeros((3, 5), dtype=np.float32))
             self.assertIn("observations of shape [3, 5]", str(e.exception))
+            with self.assertRaises(ValueError):
+                policy.act(np.zeros((3, 5)))  # float64 of the wrong shape: converted, then refused
 
 
 class BadInput(unittest.TestCase):
