@@ -71,7 +71,7 @@ if(TARGET _ilpo AND TARGET ilpo)
            COMMAND ${ILPO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/gymnasium_check_test.py)
   set_tests_properties(python_bridge python_gymnasium_check_env PROPERTIES
                        ENVIRONMENT "${_ilpo_pythonpath}" TIMEOUT 300 LABELS python)
-  set_tests_properties(python_gymnasium_check_env PROPERTIES SKIP_RETURN_CODE 77)
+  set_tests_properties(python_bridge python_gymnasium_check_env PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 # The install, as a researcher's own program uses it (tests/install/custom_method_test.sh):

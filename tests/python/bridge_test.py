@@ -1,7 +1,8 @@
 """The Python bridge (python/, `import ilpo`) against the C++ side it wraps.
 
 Usage: bridge_test.py ILPO_BINARY [unittest arguments]
-Run by CTest (tests/CMakeLists.txt) with PYTHONPATH naming build/python. Each check takes a
+Run by CTest (tests/CMakeLists.txt) with PYTHONPATH naming build/python; exits 77 (skipped)
+where Python lacks numpy or matplotlib. Each check takes a
 second or less: reference trajectories (tests/data/*.csv) through ilpo.make, the vector env's
 same-step autoreset against single envs stepped by the C++ VectorEnv's rule, a CoinRun frame
 against the PNG `ilpo envs render` writes, a BC policy trained by `ilpo run` acting through
@@ -15,9 +16,14 @@ import sys
 import tempfile
 import unittest
 
-import numpy as np
+try:
+    import matplotlib.image  # reads the PNG `ilpo envs render` writes
+    import numpy as np
+except ImportError as e:  # like the project's other Python tests: skipped, never passed
+    print("SKIPPED: %s lacks %s (Debian: python3-numpy python3-matplotlib)" % (sys.executable, e.name))
+    sys.exit(77)
 
-import ilpo
+import ilpo  # noqa: E402
 
 ILPO = sys.argv.pop(1) if len(sys.argv) > 1 else "build/ilpo"
 DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data")
@@ -183,8 +189,6 @@ class VectorAutoreset(unittest.TestCase):
 
 class CoinRunFrames(unittest.TestCase):
     def test_frame_equals_the_rendered_png(self):
-        import matplotlib.image
-
         with tempfile.TemporaryDirectory() as tmp:
             png = os.path.join(tmp, "frame.png")
             run_ilpo("envs", "render", "--env", "CoinRun", "--env-param", "resolution=64",
