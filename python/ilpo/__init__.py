@@ -28,9 +28,10 @@ def make(name, render_mode=None, **params):
     return IlpoEnv(name, render_mode=render_mode, **params)
 
 
-def make_vec(name, num_envs, *, num_threads=None, copy=True, **params):
+def make_vec(name, num_envs, *, num_threads=1, copy=True, **params):
     """num_envs copies of `name` as a Gymnasium vector env, stepped by the C++ VectorEnv with
-    `num_threads` worker threads (default: 1 for vector observations, one per core for images)."""
+    `num_threads` worker threads (1: the calling thread steps them all, the fastest on a
+    machine without idle cores)."""
     return IlpoVectorEnv(name, num_envs, num_threads=num_threads, copy=copy, **params)
 
 

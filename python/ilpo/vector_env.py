@@ -12,22 +12,12 @@ copy i's stream), and info holds the ended episode:
 
 info is {} on steps where no copy ended. reset(seed=s) resets copy i with seed s + i.
 """
-import os
-
 import numpy as np
 
 from ilpo import _gymnasium as gym
 from ilpo import _ilpo
 from ilpo._seeds import check_seed, fresh_seed, param_values
 from ilpo.registry import env_spec
-
-
-def default_threads(spec, num_envs):
-    """Worker threads when make_vec is not told: one for vector observations, whose step (tens of
-    nanoseconds) costs less than waking a thread; for images, one per core up to num_envs."""
-    if spec["low"] is not None:
-        return 1
-    return max(1, min(num_envs, os.cpu_count() or 1))
 
 
 class IlpoVectorEnv(gym.VectorEnvBase):
@@ -37,13 +27,16 @@ class IlpoVectorEnv(gym.VectorEnvBase):
     the C++ batch buffer, overwritten by the next step (no allocation per step).
     """
 
-    def __init__(self, name, num_envs, *, num_threads=None, copy=True, **params):
+    def __init__(self, name, num_envs, *, num_threads=1, copy=True, **params):
         params = param_values(params)
         spec = _ilpo.spec(name, params)
         if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)) or num_envs < 1:
             raise ValueError("num_envs must be an int >= 1, got %r" % (num_envs,))
         num_envs = int(num_envs)
-        threads = default_threads(spec, num_envs) if num_threads is None else int(num_threads)
+        # One thread by default: on the 2-core machine this was measured on, waking a second
+        # thread cost more than it saved for every env, CoinRun's 128-pixel frames included
+        # (docs/python.md). Machines with idle cores pass more.
+        threads = int(num_threads)
         self._venv = _ilpo.VectorEnv(name, params, num_envs, threads)
         self.num_envs = num_envs
         self.num_threads = threads
