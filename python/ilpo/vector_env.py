@@ -51,7 +51,13 @@ class IlpoVectorEnv(gym.VectorEnvBase):
         self.closed = False
         self._seeded = False
 
+    def _open(self):
+        if self._venv is None:
+            raise RuntimeError("%s x %d: the vector env is closed" % (self.spec.id, self.num_envs))
+        return self._venv
+
     def reset(self, *, seed=None, options=None):
+        self._open()
         seed = check_seed(seed)
         if seed is not None:
             self._np_random = np.random.default_rng(seed)
@@ -61,7 +67,7 @@ class IlpoVectorEnv(gym.VectorEnvBase):
         return self._venv.reset(seed, self.copy), {}
 
     def step(self, actions):
-        obs, rewards, terminated, truncated, any_done = self._venv.step(actions, self.copy)
+        obs, rewards, terminated, truncated, any_done = self._open().step(actions, self.copy)
         return obs, rewards, terminated, truncated, self._ended(terminated | truncated) if any_done else {}
 
     def _ended(self, done):

@@ -280,6 +280,9 @@ class BadInput(unittest.TestCase):
                 venv.step(bad)
         with self.assertRaises(ValueError):
             venv.reset(seed=-3)
+        venv.close()
+        with self.assertRaises(RuntimeError):
+            venv.step([0, 0, 0])
 
     def test_checkpoints(self):
         with tempfile.TemporaryDirectory() as tmp:
