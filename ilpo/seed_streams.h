@@ -13,6 +13,10 @@ namespace ilpo::seed_streams {
 constexpr uint64_t kTrainEnv = 1;   // reset of the environment step 2 interacts with
 constexpr uint64_t kEvalEnvs = 2;   // the evaluation episodes
 constexpr uint64_t kReference = 3;  // the random and expert reference returns
+// The random actions of evaluation episodes (schedule.eval_epsilon): each evaluation's stream is
+// derive_seed(derive_seed(seed, kEvalRandomActions), interactions); the reference returns'
+// derive_seed(derive_seed(0, kReference), kEvalRandomActions).
+constexpr uint64_t kEvalRandomActions = 4;
 
 // ILPO. The step-1 ensemble (ilpo/ensemble) uses kIlpoShuffle too, so that seed k of an
 // ensemble sees exactly the minibatches of a single run with seed k.

@@ -109,10 +109,19 @@ std::vector<ConfigKey> general_keys(const methods::MethodRegistry& methods) {
       {"schedule.eval_every", T::Int, "50", "evaluate every this many interactions (paper: 50)", 1,
        1e9},
       {"schedule.eval_episodes", T::Int, "10",
-       "greedy episodes per evaluation, run as one batch (paper: 10)", 1, 100000},
+       "evaluation episodes per evaluation, run as one batch (paper: 10)", 1, 100000},
+      {"schedule.eval_epsilon", T::Double, "0",
+       "probability of a uniformly random action instead of the method's at each evaluation step "
+       "(0: greedy evaluation; the ILPO authors' code: 0.1); also for the score's reference "
+       "returns",
+       0, 1},
+      {"schedule.eval_max_steps", T::Int, "0",
+       "end evaluation episodes after this many steps, their return so far counted (0: the env's "
+       "own limit; the ILPO authors' code: 200); also for the score's reference returns",
+       0, 1e9},
       {"schedule.train_episode_steps", T::Int, "0",
        "end online-phase episodes after this many steps, for every method (0: the env's own "
-       "limit; evaluation always keeps it)",
+       "limit; evaluation has schedule.eval_max_steps)",
        0, 1e9},
       {"schedule.reset_at_eval", T::Bool, "false",
        "end the online-phase episode at every evaluation, for every method (the authors' code "

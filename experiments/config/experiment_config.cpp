@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "envs/experts/expert.h"
 #include "base/input_error.h"
+#include "envs/experts/expert.h"
 #include "envs/registry.h"
 #include "ilpo/common/device.h"
 
@@ -68,6 +68,8 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
   c.schedule.interactions = tree.get_int("schedule.interactions");
   c.schedule.eval_every = tree.get_int("schedule.eval_every");
   c.schedule.eval_episodes = static_cast<int>(tree.get_int("schedule.eval_episodes"));
+  c.schedule.eval_epsilon = tree.get_double("schedule.eval_epsilon");
+  c.schedule.eval_max_steps = tree.get_int("schedule.eval_max_steps");
   c.schedule.train_episode_steps = tree.get_int("schedule.train_episode_steps");
   c.schedule.reset_at_eval = tree.get_bool("schedule.reset_at_eval");
 

@@ -32,6 +32,10 @@ struct ScheduleConfig {
   int64_t interactions = 0;
   int64_t eval_every = 0;
   int eval_episodes = 0;
+  /// Probability of a uniformly random action at each evaluation step (0: greedy evaluation).
+  double eval_epsilon = 0.0;
+  /// > 0: evaluation episodes end (truncated) after this many steps; 0: the env's own limit.
+  int64_t eval_max_steps = 0;
   /// > 0: online-phase episodes end (truncated) after this many steps; 0: the env's own limit.
   int64_t train_episode_steps = 0;
   /// End the online-phase episode at every evaluation after the first, so training episodes

@@ -41,6 +41,7 @@ namespace {
 namespace fs = std::filesystem;
 
 using seed_streams::kEvalEnvs;
+using seed_streams::kEvalRandomActions;
 using seed_streams::kReference;
 using seed_streams::kTrainEnv;
 
@@ -67,9 +68,32 @@ std::string read_text(const std::string& path) {
   return text.str();
 }
 
+/// The evaluation protocol of `schedule`: `episodes` copies from `seed`, and the random actions
+/// (drawn from `random_actions_seed`) and step cap of schedule.eval_epsilon / eval_max_steps.
+eval::GreedyEvalOptions evaluation_options(const config::ScheduleConfig& schedule, int episodes,
+                                           uint64_t seed, uint64_t random_actions_seed) {
+  eval::GreedyEvalOptions o;
+  o.episodes = episodes;
+  o.seed = seed;
+  o.num_threads = 1;
+  o.epsilon = schedule.eval_epsilon;
+  o.epsilon_seed = random_actions_seed;
+  o.max_steps = static_cast<int>(schedule.eval_max_steps);
+  return o;
+}
+
+bool greedy_protocol(const config::ScheduleConfig& schedule) {
+  return schedule.eval_epsilon == 0.0 && schedule.eval_max_steps == 0;
+}
+
+/// Under the run's evaluation protocol, so that the score compares like with like.
 double reference_return(methods::Method& method, const envs::VectorEnv::Factory& make,
-                        uint64_t seed) {
-  return eval::evaluate_greedy(method, make, {kReferenceEpisodes, seed, 1}).mean;
+                        const config::ScheduleConfig& schedule) {
+  const uint64_t seed = envs::derive_seed(0, kReference);
+  return eval::evaluate_greedy(method, make,
+                               evaluation_options(schedule, kReferenceEpisodes, seed,
+                                                  envs::derive_seed(seed, kEvalRandomActions)))
+      .mean;
 }
 
 /// The file a method saves its offline phase in, in each seed's folder; empty when it saves none.
@@ -128,7 +152,13 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
     eval::GreedyEvalResult result;
     {
       const auto timed = phases.measure(Phase::Evaluation);
-      result = eval::evaluate_greedy(*method, make, {config.schedule.eval_episodes, eval_seed, 1});
+      // Each evaluation draws its random actions (schedule.eval_epsilon) from its own stream.
+      const uint64_t random_actions = envs::derive_seed(envs::derive_seed(seed, kEvalRandomActions),
+                                                        static_cast<uint64_t>(interactions));
+      result =
+          eval::evaluate_greedy(*method, make,
+                                evaluation_options(config.schedule, config.schedule.eval_episodes,
+                                                   eval_seed, random_actions));
     }
     methods::require_finite(
         result.mean, "the evaluation return at " + std::to_string(interactions) + " interactions");
@@ -355,7 +385,8 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
       const auto timed = phases.measure(Phase::Demonstrations);
       demos = load_run_demonstrations(config, spec);
     }
-    if (demos.expert_clean_return) {
+    // The dataset's clean expert return is the greedy protocol's; another one measures its own.
+    if (demos.expert_clean_return && greedy_protocol(config.schedule)) {
       expert_return = *demos.expert_clean_return;
       expert_return_known = true;
     }
@@ -420,13 +451,13 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
     {
       const auto timed = phases.measure(Phase::ReferenceReturns);
       methods::RandomMethod random(spec.num_actions, envs::derive_seed(0, kReference));
-      result.random_return = reference_return(random, make, envs::derive_seed(0, kReference));
+      result.random_return = reference_return(random, make, config.schedule);
       const auto experts = envs::expert_names(spec.name);
       const bool expert_exists =
           std::find(experts.begin(), experts.end(), config.demos.expert) != experts.end();
       if (!expert_return_known && expert_exists) {
         methods::ExpertMethod expert(config.demos.expert, spec);
-        expert_return = reference_return(expert, make, envs::derive_seed(0, kReference));
+        expert_return = reference_return(expert, make, config.schedule);
       }
     }
     result.expert_return = expert_return;

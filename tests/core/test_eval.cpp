@@ -6,6 +6,7 @@
 #include "base/input_error.h"
 #include "envs/registry.h"
 #include "ilpo/eval/greedy_eval.h"
+#include "ilpo/methods/reference_methods.h"
 
 using namespace ilpo;
 
@@ -89,4 +90,74 @@ TEST_CASE("evaluation statistics and argument checks", "[eval]") {
   CHECK_THROWS_AS(eval::evaluate_greedy(
                       method, [] { return envs::make_env("CartPole-v1"); }, o),
                   InputError);
+}
+
+TEST_CASE("eval epsilon: random actions at its rate, reproducible, and none at 0", "[eval]") {
+  const auto make = [] { return envs::make_env("CartPole-v1"); };
+  RuleMethod method(true);
+  eval::GreedyEvalOptions o;
+  o.episodes = 20;
+  o.seed = 100;
+  const auto greedy = eval::evaluate_greedy(method, make, o);
+  CHECK(greedy.random_actions == 0);
+  CHECK(greedy.decisions > 0);
+  // ε = 0 draws nothing, whatever its seed: the greedy evaluation exactly.
+  o.epsilon_seed = 12345;
+  const auto zero = eval::evaluate_greedy(method, make, o);
+  CHECK(zero.returns == greedy.returns);
+  CHECK(zero.lengths == greedy.lengths);
+
+  o.epsilon = 0.3;
+  o.epsilon_seed = 7;
+  const auto noisy = eval::evaluate_greedy(method, make, o);
+  INFO("random actions " << noisy.random_actions << " of " << noisy.decisions);
+  REQUIRE(noisy.decisions >= 1000);
+  const double rate =
+      static_cast<double>(noisy.random_actions) / static_cast<double>(noisy.decisions);
+  CHECK(rate == Approx(0.3).margin(0.03));  // binomial std at 1,000 draws: 0.015
+  CHECK(noisy.returns != greedy.returns);
+  // The same seeds give the same episodes; another ε seed gives other ones.
+  const auto again = eval::evaluate_greedy(method, make, o);
+  CHECK(again.returns == noisy.returns);
+  CHECK(again.random_actions == noisy.random_actions);
+  o.epsilon_seed = 8;
+  CHECK(eval::evaluate_greedy(method, make, o).returns != noisy.returns);
+  // ε = 1: every action random, CartPole's random return (about 22), far from the controller's.
+  o.epsilon = 1.0;
+  const auto random = eval::evaluate_greedy(method, make, o);
+  CHECK(random.random_actions == random.decisions);
+  CHECK(random.mean < 60.0);
+  CHECK(greedy.mean > 200.0);
+  o.epsilon = 1.5;
+  CHECK_THROWS_AS(eval::evaluate_greedy(method, make, o), InputError);
+}
+
+TEST_CASE("eval max_steps truncates evaluation episodes", "[eval]") {
+  const auto make = [] { return envs::make_env("CartPole-v1"); };
+  methods::ExpertMethod expert("scripted", make()->spec());
+  eval::GreedyEvalOptions o;
+  o.episodes = 4;
+  o.seed = 3;
+  const auto full = eval::evaluate_greedy(expert, make, o);
+  for (int i = 0; i < 4; ++i) {
+    CHECK(full.returns[static_cast<size_t>(i)] == 500.0);  // the expert lasts the time limit
+    CHECK(full.lengths[static_cast<size_t>(i)] == 500);
+  }
+  o.max_steps = 37;
+  const auto capped = eval::evaluate_greedy(expert, make, o);
+  CHECK(capped.mean == 37.0);
+  CHECK(capped.std == 0.0);
+  for (int i = 0; i < 4; ++i) CHECK(capped.lengths[static_cast<size_t>(i)] == 37);
+  CHECK(capped.decisions == 4 * 37);
+  // A cap beyond the env's own limit changes nothing; one shorter than an episode that ends
+  // earlier leaves that episode as it was.
+  o.max_steps = 100000;
+  CHECK(eval::evaluate_greedy(expert, make, o).returns == full.returns);
+  RuleMethod fixed(false);  // alternating actions: episodes of a few dozen steps
+  o.max_steps = 0;
+  const auto short_full = eval::evaluate_greedy(fixed, make, o);
+  o.max_steps = 1000;
+  CHECK(eval::evaluate_greedy(fixed, make, o).returns == short_full.returns);
+  o.max_steps = -1;
+  CHECK_THROWS_AS(eval::evaluate_greedy(expert, make, o), InputError);
 }

@@ -2,12 +2,13 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "cli_support.h"
 #include "base/input_error.h"
+#include "cli_support.h"
 #include "experiments/config/config_schema.h"
 #include "experiments/config/config_tree.h"
 #include "experiments/config/experiment_config.h"
@@ -313,4 +314,46 @@ TEST_CASE("ilpo run drives bco for exactly the interaction budget and bc offline
   CHECK(last_value(bc_curve, "interactions") == 120);  // flat curve over the same x-axis
   CHECK(last_value(bc_curve, "bc_epochs") == 1);
   CHECK(std::filesystem::is_regular_file(dir.str() + "/bc/seed_0/bc.pt"));
+}
+
+TEST_CASE("the evaluation protocol keys: validated, and a capped evaluation in a run",
+          "[config][cli][eval]") {
+  TempDir dir("evalprotocol");
+  // Out of range: exit 2, one line naming the key, nothing written.
+  for (const std::string& bad :
+       {std::string("schedule.eval_epsilon=1.5"), std::string("schedule.eval_epsilon=-0.1"),
+        std::string("schedule.eval_max_steps=-1")}) {
+    const std::string out = dir.str() + "/bad";
+    const auto r = run_ilpo("run --set method=expert --set " + bad + " --out " + out);
+    INFO(bad << ": " << r.output);
+    CHECK(r.status == 2);
+    const std::string key = bad.substr(0, bad.find('='));
+    CHECK_THAT(r.output, Catch::Contains("'" + key + "'"));
+    CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+    CHECK_FALSE(std::filesystem::exists(out));
+  }
+  // The CartPole expert lasts the env's 500 steps; evaluation episodes capped at 37 return 37,
+  // and so does the expert reference the score is anchored to.
+  const std::string out = dir.str() + "/capped";
+  const auto r = run_ilpo(
+      "run --set method=expert --set schedule.eval_max_steps=37 --set "
+      "schedule.eval_episodes=3 --set schedule.interactions=100 --out " +
+      out);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  std::ifstream curves(out + "/curves.csv");
+  std::string header, line;
+  std::getline(curves, header);
+  int rows = 0;
+  while (std::getline(curves, line)) {
+    ++rows;
+    CHECK_THAT(line, Catch::Contains(",37,0,3,"));  // return_mean 37, std 0, 3 episodes
+  }
+  CHECK(rows == 3);
+  CHECK_THAT(header, Catch::Contains("return_mean,return_std,episodes"));
+  std::ifstream summary(out + "/summary.csv");
+  std::getline(summary, header);
+  std::getline(summary, line);
+  CHECK_THAT(header, Catch::Contains(",expert_return,"));
+  CHECK_THAT(line, Catch::StartsWith("CartPole-v1,expert,0,37,37,0,37,"));  // expert_return 37
 }
