@@ -3,10 +3,53 @@
 # actions in its own order), at this project's CPU sizes: 64 x 64 frames (the game's own size; the
 # authors resized them to 128 x 128).
 #
-# SKELETON (issue 29): the game and the two levels are set; the paper's protocol keys are still to
-# come (evaluation with 10% random actions, 10 evaluation episodes of at most 200 steps, 2,200
-# interactions, |Z| = 4, and the paper's step 2 without this project's additions). Until then the
-# other keys are configs/coinrun_easy_cpu.yaml's, additions included.
+# The protocol is the authors' (configs/coinrun_original_cpu.yaml, every key with its source):
+# 2,200 step-2 interactions, |Z| = 4, ε 0.2, training episodes to the level's limit, and every
+# 100 interactions 10 evaluation episodes of at most 200 steps with 10% random actions
+# (schedule.eval_epsilon 0.1, schedule.eval_max_steps 200). The cases are the table's rows: the
+# paper's step 2, then each of this project's additions switched on alone (reset_on_misfit
+# needs the outcome memory, so its row has both), then all four (with the paper's ε 0.2, and
+# once with the procgen config's 0.05), BCO with the same budget, the planner and random
+# actions. 50-step training episodes and reset_on_misfit restart the level at no interaction's
+# cost: they assume the environment can be restarted at will.
+#
+# Greedy evaluation, the second protocol: the same sweep with
+#   --set schedule.eval_epsilon=0 --set schedule.eval_max_steps=0
+# (no random actions, the level's 1,000-step limit). Training does not depend on the protocol
+# (its random draws have their own seed stream), so both protocols see the same step-2 runs.
+#
+# The table, each step-1 model trained once and loaded by every ILPO row and both protocols:
+#   scripts/coinrun_original_tables.sh run OUT --models 10 --jobs 2 [--streams 2]
+#   scripts/coinrun_original_tables.sh table OUT
+# (step 1: configs/paper/coinrun_original_step1_cpu.yaml; then, per level, model K and step-2
+# seed S = K (and K + 10 with --streams 2, the held-out streams), this sweep with
+# --set seeds=[S] --set env.params.start_level=L --set ilpo.step1_checkpoint=MODEL_K).
+# `build/ilpo sweep configs/paper/coinrun_original_cpu.yaml --jobs 2` alone runs the easy level
+# with every ILPO row training its own step 1: the same results, 7 times the step-1 time.
+#
+# Cost, measured on 2026-12-18 on this project's 2-core machine while other work kept its load
+# at about 5 (so expect less on free cores): one shortened run,
+#   /usr/bin/time -v build/ilpo run configs/coinrun_original_cpu.yaml --set ilpo.epochs=1 \
+#     --set schedule.interactions=200
+# took 3m37s wall, 1.6 GB resident: step 1 169 s (one epoch of 7,192 transitions: 136 s), step 2
+# 0.15 s an interaction, an evaluation (10 episodes of at most 200 steps) 4.9 s, the 8,008
+# demonstration steps 1.8 s (generated once per level, then cached), the reference returns 0.2 s.
+# Extrapolated: a step-1 model (5 epochs) about 12 minutes; an ILPO row's step 2 about 7.5
+# (2,200 x 0.15 s + 23 evaluations x 4.9 s); under greedy evaluation an episode that never
+# reaches the coin runs the level's 1,000 steps, so up to 5 times the evaluation time, up to
+# about 15 minutes; BCO was not measured at these sizes (about 8 minutes at 1,000 interactions on
+# procgen's rules, README), so perhaps 15; the planner and random actions seconds. The table with
+# 10 models per level and one step-2 stream: step 1 20 x 12 min = 4 h, then per level and seed 7
+# ILPO rows x (7.5 + up to 15) + 2 x BCO 15 = up to 3.1 h, 20 of them up to 62 h: with --jobs 2
+# about 2 + 31 hours at most. --streams 2 (held-out step-2 streams) doubles the step-2 part.
+# Training each row's own step 1 instead would add 6 x 4 h.
+# The pipeline check (numbers not results: 2 models, 600 demonstration steps, 1 epoch, 20
+# interactions; 4 step-1 runs and 8 sweeps of 10 runs, --jobs 1, same machine):
+#   /usr/bin/time -v scripts/coinrun_original_tables.sh run /tmp/tiny --models 2 --jobs 1 \
+#     --set demos.generate.steps=600 --set ilpo.epochs=1 --set schedule.interactions=20 \
+#     --set bco.inverse_updates=20 --set bco.policy_updates=20
+#   scripts/coinrun_original_tables.sh table /tmp/tiny
+# took TINY_WALL.
 #
 # The levels, chosen by content with
 #   build/ilpo envs describe-level --env CoinRun --env-param rules=coinrun2018 --level N --plan
@@ -24,14 +67,20 @@
 #   actions alone get 0.
 # Both levels' grids are in tests/data/coinrun2018/fixture.txt, derived independently of this
 # project's code from the 2018 game's source.
-#   build/ilpo sweep configs/paper/coinrun_original_cpu.yaml --jobs 2
-base: ../coinrun_easy_cpu.yaml
+base: ../coinrun_original_cpu.yaml  # the protocol, every key with its source
 name: paper_coinrun_original_cpu
-env:
-  params: {rules: coinrun2018, action_set: original, num_levels: 1, resolution: 64}
 sweep:
   seeds: 10
-  grid: {method: [ilpo, bco]}
   cases:
-    - {env.params.start_level: 2}     # easy
-    - {env.params.start_level: 2973}  # hard
+    - {method: ilpo, ilpo.act: argmax_latent}      # the paper's step 2
+    - {method: ilpo, ilpo.act: marginal}           # + acting by the mixture over latents
+    - {method: ilpo, ilpo.outcome_memory: true}    # + the outcome memory
+    - {method: ilpo, ilpo.outcome_memory: true, ilpo.reset_on_misfit: true}  # + reset on a misfit
+    - {method: ilpo, schedule.train_episode_steps: 50}                      # + 50-step episodes
+    - {method: ilpo, ilpo.act: marginal, ilpo.outcome_memory: true, ilpo.reset_on_misfit: true,
+       schedule.train_episode_steps: 50}           # all four
+    - {method: ilpo, ilpo.act: marginal, ilpo.outcome_memory: true, ilpo.reset_on_misfit: true,
+       schedule.train_episode_steps: 50, ilpo.epsilon: 0.05}  # all four, the procgen config's ε
+    - {method: bco}                                # BCO, the same demonstrations and budget
+    - {method: expert}                             # the planner
+    - {method: random}                             # uniformly random actions
