@@ -3,7 +3,7 @@
 per level (easy, hard) and evaluation protocol (the paper's, greedy), one row per method and
 step-2 variant, the mean ± standard deviation over runs of the final return (the last
 evaluation's mean over its episodes), with the number of runs and how many of them reached the
-coin at that evaluation (a final return of 10, every episode at the coin).
+coin in every episode of that evaluation (a final return of 10).
 
 usage: scripts/coinrun_original_table.py OUT
 
@@ -102,7 +102,7 @@ def main():
             if not returns:
                 continue
             print(f"### CoinRun {level_text}, {protocol_text}\n")
-            print("| row | final return, mean ± std | runs | at the coin |")
+            print("| row | final return, mean ± std | runs | runs with every episode at the coin |")
             print("| --- | ---: | ---: | ---: |")
             for _, _, name in ROWS:
                 if name not in returns:

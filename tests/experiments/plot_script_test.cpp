@@ -1,7 +1,9 @@
 // scripts/plot_curves.py, run headless on a small real curves CSV (three methods, three seeds).
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "experiments/cli_support.h"
 #include "test_environment.h"
@@ -56,4 +58,52 @@ TEST_CASE("plot_curves.py rejects a file that is not a curves CSV with exit 2 an
   CHECK(unknown.status == 2);
   CHECK(unknown.output.find("ilpo.latent_actions") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(png));
+}
+
+TEST_CASE("coinrun_original_table.py: mean ± std of the final return per level, protocol and row",
+          "[plot][coinrun]") {
+  TempDir dir("coinrun-table");
+  const std::string header =
+      "run,ilpo.act,ilpo.outcome_memory,ilpo.reset_on_misfit,schedule.train_episode_steps,"
+      "ilpo.epsilon,env,method,seed,interactions,return_mean,return_std,episodes\n";
+  // Two step-2 seeds of the paper's row and of the planner under the paper's protocol on the
+  // easy level; the final evaluation (interactions 20) is the one that counts.
+  for (const int seed : {0, 1}) {
+    const auto sweep = dir.path / "paper" / "2" / ("s" + std::to_string(seed));
+    std::filesystem::create_directories(sweep);
+    const std::string s = std::to_string(seed);
+    std::ofstream(sweep / "curves.csv")
+        << header << "CoinRun__ilpo__act-argmax_latent__s" << s
+        << ",argmax_latent,,,,,CoinRun,ilpo," << s << ",0,0,0,10\n"
+        << "CoinRun__ilpo__act-argmax_latent__s" << s << ",argmax_latent,,,,,CoinRun,ilpo," << s
+        << ",20," << (seed == 0 ? "4" : "8") << ",0,10\n"
+        << "CoinRun__ilpo__act-marginal__outcome_memory-true__s" << s
+        << ",marginal,true,,,,CoinRun,ilpo," << s << ",20,5,0,10\n"
+        << "CoinRun__expert__s" << s << ",,,,,,CoinRun,expert," << s << ",20,10,0,10\n";
+  }
+  const std::string script =
+      std::string(ILPO_TEST_DATA_DIR) + "/../../scripts/coinrun_original_table.py";
+  const auto r = run_shell(test_python() + " " + script + " " + dir.str());
+  INFO(r.output);
+  // A run that is none of the table's rows (marginal + memory, no such case) is refused.
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, Catch::Contains("is none of the table's rows"));
+  for (const int seed : {0, 1}) {
+    const auto path = dir.path / "paper" / "2" / ("s" + std::to_string(seed)) / "curves.csv";
+    std::ifstream in(path);
+    std::stringstream kept;
+    for (std::string line; std::getline(in, line);)
+      if (line.find("outcome_memory-true") == std::string::npos) kept << line << "\n";
+    in.close();
+    std::ofstream(path) << kept.str();
+  }
+  const auto ok = run_shell(test_python() + " " + script + " " + dir.str());
+  INFO(ok.output);
+  REQUIRE(ok.status == 0);
+  CHECK_THAT(ok.output, Catch::Contains("CoinRun easy (level 2), the paper's evaluation"));
+  CHECK_THAT(ok.output, Catch::Contains("| ILPO, the paper's step 2 | 6.00 ± 2.83 | 2 | 0/2 |"));
+  CHECK_THAT(ok.output, Catch::Contains("| planner (the expert) | 10.00 ± 0.00 | 2 | 2/2 |"));
+  CHECK(ok.output.find("hard") == std::string::npos);  // no hard level in this directory
+  const auto empty = run_shell(test_python() + " " + script + " " + dir.str() + "/paper");
+  CHECK(empty.status == 2);
 }
