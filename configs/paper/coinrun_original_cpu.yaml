@@ -49,7 +49,9 @@
 #     --set demos.generate.steps=600 --set ilpo.epochs=1 --set schedule.interactions=20 \
 #     --set bco.inverse_updates=20 --set bco.policy_updates=20
 #   scripts/coinrun_original_tables.sh table /tmp/tiny
-# took TINY_WALL.
+# took 21m47s wall (777 s user; scripts/test.sh ran beside it most of that time), 0.4 GB
+# resident: 4 step-1 runs of 21-28 s and 80 runs of 6-55 s, mostly process start, loading the
+# model and evaluating; the table printed every row for both levels and protocols.
 #
 # The levels, chosen by content with
 #   build/ilpo envs describe-level --env CoinRun --env-param rules=coinrun2018 --level N --plan
