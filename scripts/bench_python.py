@@ -12,7 +12,7 @@ Rows, each run for about --seconds with uniformly random actions drawn beforehan
   ilpo.make_vec(N) copy=False   the same, observations as a view of the C++ buffer
   gymnasium.make       Gymnasium's own Python env (with the wrappers gymnasium.make adds), when
                        --gymnasium names folders to put first on sys.path (e.g.
-                       ../shared/python-ref:../shared/python-ref/stubs) or it is installed
+                       SRC:SRC/stubs, SRC a folder of Gymnasium's Python sources) or it is installed
 The ratio column divides by Gymnasium's single env. Prints a Markdown table.
 Run it with Debian's Python (the one the module is built for): /usr/bin/python3 scripts/bench_python.py
 """
