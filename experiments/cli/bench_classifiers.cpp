@@ -1,9 +1,9 @@
 // BC's and BCO's updates and BCO's relabelling, timed through the hand-written pass and through
 // autograd on the same networks, with the arithmetic bound of each.
 #include "experiments/cli/bench_classifiers.h"
+#include "experiments/cli/bench_timing.h"
 
 #include <algorithm>
-#include <chrono>
 #include <functional>
 #include <memory>
 
@@ -20,25 +20,6 @@ namespace {
 constexpr int64_t kBatch = 32;
 constexpr int64_t kDemonstrationRows = 45000;  // Figure 3's 50,000 steps less the validation
 constexpr int64_t kInteractionRows = 1000;     // BCO's buffer at the end of a run
-
-double middle_value(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-/// Median microseconds of one call of `f` over `reps` timed calls after one warm-up.
-double median_call_us(const std::function<void()>& f, int reps) {
-  std::vector<double> us;
-  for (int r = -1; r < reps; ++r) {
-    const auto start = std::chrono::steady_clock::now();
-    f();
-    if (r >= 0)
-      us.push_back(
-          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
-              .count());
-  }
-  return middle_value(us);
-}
 
 /// FLOPs of the layout's products over `rows` rows: forward only, or forward and backward (the
 /// weight gradient of every layer, the input gradient of every layer but the first).
@@ -102,8 +83,9 @@ double time_network(const std::function<Network()>& make, const std::vector<torc
   t.adam = {1e-3, 0.9, 0.999, 1e-8};
   t.hand_written_pass = hand_written;
   methods::ClassifierTrainer trainer(n.network, t);
-  if (relabel) return median_call_us([&] { trainer.predict(inputs); }, reps);
-  return median_call_us([&] { trainer.train(inputs, labels, steps, "bench"); }, reps) / steps;
+  if (relabel) return median_us_per_call([&] { trainer.predict(inputs); }, 1, reps);
+  return median_us_per_call([&] { trainer.train(inputs, labels, steps, "bench"); }, 1, reps) /
+         steps;
 }
 
 }  // namespace

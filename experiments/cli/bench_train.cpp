@@ -21,6 +21,7 @@
 #include "envs/vector_env.h"
 #include "experiments/cli/bench_classifiers.h"
 #include "experiments/cli/bench_subcommands.h"
+#include "experiments/cli/bench_timing.h"
 #include "ilpo/common/build_info.h"
 #include "ilpo/common/seeding.h"
 #include "ilpo/ensemble/ensemble_benchmark.h"
@@ -42,24 +43,6 @@ struct Record {
   std::string unit;
   int threads = 1;
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-/// Median over `reps` repetitions (after one warm-up) of the wall time of `calls` calls of `f`,
-/// in microseconds per call.
-double median_us_per_call(const std::function<void()>& f, int calls, int reps) {
-  std::vector<double> us;
-  for (int r = -1; r < reps; ++r) {
-    const auto start = Clock::now();
-    for (int i = 0; i < calls; ++i) f();
-    if (r >= 0)
-      us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count() / calls);
-  }
-  return median(us);
-}
 
 std::string env_or(const char* name, const char* fallback) {
   const char* v = std::getenv(name);

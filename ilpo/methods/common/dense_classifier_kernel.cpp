@@ -184,10 +184,8 @@ double DenseClassifierKernel::train_step(const std::vector<const float*>& inputs
 
 void DenseClassifierKernel::predict(const std::vector<const float*>& inputs, int64_t rows,
                                     int64_t* classes) {
-  if (predict_rows_ == 0) {
+  if (predict_.x.empty())  // on first use: a trainer that only trains never allocates these
     predict_.allocate(layers_, tower_layers_, inputs_, kPredictChunk, input_size_);
-    predict_rows_ = kPredictChunk;
-  }
   std::vector<const float*> chunk(inputs.size());
   for (int64_t begin = 0; begin < rows; begin += kPredictChunk) {
     const int64_t n = std::min(kPredictChunk, rows - begin);

@@ -70,7 +70,6 @@ class DenseClassifierKernel {
   const float* mean_ = nullptr;
   const float* stddev_ = nullptr;
   Activations train_, predict_;
-  int64_t predict_rows_ = 0;
   std::vector<float> d_logits_, d_a_, d_b_, d_joint_;
 };
 
