@@ -20,8 +20,10 @@
 #include "envs/registry.h"
 #include "envs/vector_env.h"
 #include "experiments/cli/bench_classifiers.h"
+#include "experiments/cli/bench_conv_flops.h"
 #include "experiments/cli/bench_subcommands.h"
 #include "experiments/cli/bench_timing.h"
+#include "ilpo/common/allocation_policy.h"
 #include "ilpo/common/build_info.h"
 #include "ilpo/common/seeding.h"
 #include "ilpo/ensemble/ensemble_benchmark.h"
@@ -276,6 +278,7 @@ void bench_train(const TrainBenchOptions& o) {
                        " does not exist");
   }
   common::set_torch_threads(o.threads);
+  common::keep_freed_memory_mapped();  // as the experiment runner does for every run
   std::printf("threads: torch intra-op %d, OMP_NUM_THREADS=%s, OPENBLAS_NUM_THREADS=%s\n",
               torch::get_num_threads(), env_or("OMP_NUM_THREADS", "(unset)").c_str(),
               env_or("OPENBLAS_NUM_THREADS", "(unset)").c_str());
@@ -288,8 +291,9 @@ void bench_train(const TrainBenchOptions& o) {
   };
 
   // The large-product rate every arithmetic bound below divides by.
-  const double peak =
-      o.wants("step1") || o.wants("classifiers") ? sgemm_gflops(1024, 1024, 1024, o.reps) : 0.0;
+  const double peak = o.wants("step1") || o.wants("classifiers") || o.wants("conv")
+                          ? sgemm_gflops(1024, 1024, 1024, o.reps)
+                          : 0.0;
   if (o.wants("step1")) {
     const double small = sgemm_gflops(32, 128, 256, o.reps);
     std::printf("sgemm 1024x1024x1024: %.1f GFLOP/s; 32x128x256 (a step-1 layer): %.1f GFLOP/s\n",
@@ -344,11 +348,17 @@ void bench_train(const TrainBenchOptions& o) {
       if (const auto us = conv_step_us(size, coinrun_latents, true, o, why_not)) {
         // The reference in the same invocation: back-propagating G over all B x |Z| latents.
         const double full = conv_step_us(size, coinrun_latents, false, o, why_not).value();
+        const double flops = conv_step1_flops(size, coinrun_latents, 100, 120);
+        const double bound = flops / (peak * 1e3);
         std::printf(
-            "step 1 (conv)    %s batch 100: %.1f us/step (%.1f us backpropagating every latent: "
-            "%.2fx)\n",
-            label.c_str(), *us, full, full / *us);
+            "step 1 (conv)    %s batch 100, |Z| %lld: %.1f us/step, %.1f GFLOP, bound %.1f us "
+            "(%.2fx); %.1f us backpropagating every latent (%.2fx slower)\n",
+            label.c_str(), static_cast<long long>(coinrun_latents), *us, flops / 1e9, bound,
+            *us / bound, full, full / *us);
         add("step1_gradient_step_conv", label, *us, "us", o.threads);
+        add("step1_conv_mflop", label, flops / 1e6, "MFLOP", o.threads);
+        add("step1_conv_arithmetic_bound", label, bound, "us", o.threads);
+        add("step1_conv_latents", label, static_cast<double>(coinrun_latents), "count", o.threads);
         add("step1_gradient_step_conv_every_latent", label, full, "us", o.threads);
         add("step1_conv_winners_only_speedup", label, full / *us, "x", o.threads);
       } else {

@@ -8,9 +8,11 @@ namespace ilpo::common {
 
 void keep_freed_memory_mapped() {
 #if defined(__GLIBC__)
-  // Blocks up to 32 MiB (glibc's largest allowed threshold; an ensemble step's largest
-  // activation is a few MiB) come from the heap, and up to 1 GiB of free heap top stays mapped.
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  // No block gets its own mapping: glibc caps the mmap threshold at 32 MiB, and an image step's
+  // largest activations are bigger, so a threshold alone still maps and zeroes them every step.
+  // (glibc still falls back to mmap when the heap cannot grow.) Up to 1 GiB of free heap top
+  // stays mapped.
+  mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   // Grow the heap 64 MiB at a time, not by each request: growth in small steps faults in fresh
   // pages every step while the heap settles (28k instead of 222k page faults in `ilpo bench
