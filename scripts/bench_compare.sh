@@ -5,7 +5,12 @@
 #  - BC's and BCO's updates and BCO's relabelling against scripts/bench/ref_classifiers.py (this
 #    repository's PyTorch version of the same networks), whenever the bench includes the
 #    `classifiers` group (the default);
-#  - ILPO's step-1 gradient step against a PyTorch step-1 script given with --reference.
+#  - ILPO's step-1 gradient step against a PyTorch step-1 script given with --reference;
+#  - the image step-1 step (64x64 and 128x128) against scripts/bench/ref_conv_step1.py whenever
+#    the bench includes the `conv` group (`-- --only conv`; not in the default run, which would
+#    take several minutes more). That reference runs twice more, with glibc's allocator set as
+#    `ilpo` sets its own (common::keep_freed_memory_mapped), so that both the speed a PyTorch
+#    user gets and the same networks under the same allocation policy are shown.
 #
 #   scripts/bench_compare.sh [--reference PATH/TO/ref_ilpo_step1.py] [--build DIR] [--two-threads]
 #                            [--ref-steps N] [-- EXTRA ilpo bench train ARGUMENTS]
@@ -65,12 +70,29 @@ classifier_references() {  # output file: "env name us" lines for the three envi
   done > "$1"
 }
 
+conv_reference="$repo/scripts/bench/ref_conv_step1.py"
+wants_conv=0
+for ((i = 0; i < ${#extra[@]}; i++)); do
+  [[ "${extra[$i]}" == --only && "${extra[$((i + 1))]:-}" == *conv* ]] && wants_conv=1
+done
+conv_references() {  # output file: "size policy us" lines
+  [[ $wants_conv == 1 ]] || { : > "$1"; return; }
+  for size in 64 128; do
+    us=$("$python" "$conv_reference" "$size" 7 | sed -n 's/.* us=\([0-9.]*\)$/\1/p')
+    echo "${size}x$size default $us"
+    us=$(MALLOC_MMAP_MAX_=0 MALLOC_TRIM_THRESHOLD_=1073741824 MALLOC_TOP_PAD_=67108864 \
+      "$python" "$conv_reference" "$size" 7 | sed -n 's/.* us=\([0-9.]*\)$/\1/p')
+    echo "${size}x$size kept $us"
+  done > "$1"
+}
+
 for threads in "${thread_counts[@]}"; do
   export OMP_NUM_THREADS="$threads" OPENBLAS_NUM_THREADS="$threads"
   echo "== threads $threads (OMP_NUM_THREADS=$OMP_NUM_THREADS OPENBLAS_NUM_THREADS=$OPENBLAS_NUM_THREADS)"
   ref_cp_before=$(reference_us 4 2)
   ref_ac_before=$(reference_us 6 3)
   classifier_references "$work/classifiers_before_$threads.txt"
+  conv_references "$work/conv_before_$threads.txt"
   ensemble=16
   [[ "$threads" == 1 ]] || ensemble=0  # the ensemble figure is defined single-threaded
   "$ilpo" bench train --threads "$threads" --ensemble "$ensemble" --json "$work/ours_$threads.json" \
@@ -78,9 +100,11 @@ for threads in "${thread_counts[@]}"; do
   ref_cp_after=$(reference_us 4 2)
   ref_ac_after=$(reference_us 6 3)
   classifier_references "$work/classifiers_after_$threads.txt"
+  conv_references "$work/conv_after_$threads.txt"
   "$python" - "$work/ours_$threads.json" "$ref_cp_before" "$ref_cp_after" "$ref_ac_before" \
     "$ref_ac_after" "$work/classifiers_before_$threads.txt" \
-    "$work/classifiers_after_$threads.txt" <<'PY'
+    "$work/classifiers_after_$threads.txt" "$work/conv_before_$threads.txt" \
+    "$work/conv_after_$threads.txt" <<'PY'
 import json, sys
 records = json.load(open(sys.argv[1]))
 def value(name, env):
@@ -105,6 +129,27 @@ if has("bc_update", "CartPole-v1"):
               f" {ref / ours:8.2f}x {bound:10.1f} {ours / bound:7.2f}x")
     print("(updates: us per batch-32 Adam step; bco_relabel: us to label 45,000 transitions; "
           "reference: scripts/bench/ref_classifiers.py)")
+def conv_table(path):
+    return {(size, policy): float(us) for size, policy, us in (l.split() for l in open(path))}
+conv_before, conv_after = conv_table(sys.argv[8]), conv_table(sys.argv[9])
+if conv_before and has("step1_gradient_step_conv", "64x64"):
+    print()
+    print(f"{'conv step 1':<12} {'ours us':>11} {'bound us':>11} {'x bound':>8} "
+          f"{'PyTorch us':>26} {'speed-up':>9} {'PyTorch, kept us':>28} {'speed-up':>9}")
+    for size in ("64x64", "128x128"):
+        if not has("step1_gradient_step_conv", size):
+            continue
+        ours = value("step1_gradient_step_conv", size)
+        bound = value("step1_conv_arithmetic_bound", size)
+        row = f"{size:<12} {ours:11.0f} {bound:11.0f} {ours / bound:7.2f}x"
+        for policy in ("default", "kept"):
+            b, a = conv_before[(size, policy)], conv_after[(size, policy)]
+            ref = (b + a) / 2
+            row += f" {ref:11.0f} ({b:.0f}/{a:.0f}) {ref / ours:8.2f}x"
+        print(row)
+    print("(batch 100, |Z| 7, G back-propagated over the winners only; bound: the step's "
+          "(de)convolution FLOPs at the 1024^3 sgemm rate; PyTorch: "
+          "scripts/bench/ref_conv_step1.py, 'kept' with glibc's allocator set as ilpo sets it)")
 refs = {"CartPole-v1": (float(sys.argv[2]), float(sys.argv[3])),
         "Acrobot-v1": (float(sys.argv[4]), float(sys.argv[5]))}
 if refs["CartPole-v1"][0] == 0 or not has("step1_gradient_step", "CartPole-v1"):
