@@ -20,18 +20,19 @@
 #include "envs/random.h"
 #include "envs/registry.h"
 #include "experiments/runner/dataset_memo.h"
+#include "experiments/runner/evaluation_protocol.h"
 #include "experiments/runner/interrupt.h"
 #include "experiments/runner/joint_offline_stage.h"
 #include "experiments/runner/method_factory.h"
 #include "experiments/runner/phase_times.h"
 #include "experiments/runner/progress_line.h"
+#include "experiments/runner/reference_returns.h"
 #include "experiments/runner/run_demonstrations.h"
 #include "experiments/runner/run_record.h"
 #include "ilpo/common/allocation_policy.h"
 #include "ilpo/data/file_lock.h"
 #include "ilpo/eval/greedy_eval.h"
 #include "ilpo/methods/divergence.h"
-#include "ilpo/methods/reference_methods.h"
 #include "ilpo/seed_streams.h"
 
 namespace ilpo::runner {
@@ -42,11 +43,8 @@ namespace fs = std::filesystem;
 
 using seed_streams::kEvalEnvs;
 using seed_streams::kEvalRandomActions;
-using seed_streams::kReference;
 using seed_streams::kTrainEnv;
 
-/// Episodes that pin down the score's two anchors (R_random, R_expert).
-constexpr int kReferenceEpisodes = 100;
 /// Held while a run writes its results directory (a sweep's own lock there is running.lock).
 constexpr const char* kRunLockFile = "run.lock";
 
@@ -66,34 +64,6 @@ std::string read_text(const std::string& path) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
-}
-
-/// The evaluation protocol of `schedule`: `episodes` copies from `seed`, and the random actions
-/// (drawn from `random_actions_seed`) and step cap of schedule.eval_epsilon / eval_max_steps.
-eval::GreedyEvalOptions evaluation_options(const config::ScheduleConfig& schedule, int episodes,
-                                           uint64_t seed, uint64_t random_actions_seed) {
-  eval::GreedyEvalOptions o;
-  o.episodes = episodes;
-  o.seed = seed;
-  o.num_threads = 1;
-  o.epsilon = schedule.eval_epsilon;
-  o.epsilon_seed = random_actions_seed;
-  o.max_steps = static_cast<int>(schedule.eval_max_steps);
-  return o;
-}
-
-bool greedy_protocol(const config::ScheduleConfig& schedule) {
-  return schedule.eval_epsilon == 0.0 && schedule.eval_max_steps == 0;
-}
-
-/// Under the run's evaluation protocol, so that the score compares like with like.
-double reference_return(methods::Method& method, const envs::VectorEnv::Factory& make,
-                        const config::ScheduleConfig& schedule) {
-  const uint64_t seed = envs::derive_seed(0, kReference);
-  return eval::evaluate_greedy(method, make,
-                               evaluation_options(schedule, kReferenceEpisodes, seed,
-                                                  envs::derive_seed(seed, kEvalRandomActions)))
-      .mean;
 }
 
 /// The file a method saves its offline phase in, in each seed's folder; empty when it saves none.
@@ -450,15 +420,9 @@ ExperimentResult run_experiment(const config::ExperimentConfig& config,
   try {
     {
       const auto timed = phases.measure(Phase::ReferenceReturns);
-      methods::RandomMethod random(spec.num_actions, envs::derive_seed(0, kReference));
-      result.random_return = reference_return(random, make, config.schedule);
-      const auto experts = envs::expert_names(spec.name);
-      const bool expert_exists =
-          std::find(experts.begin(), experts.end(), config.demos.expert) != experts.end();
-      if (!expert_return_known && expert_exists) {
-        methods::ExpertMethod expert(config.demos.expert, spec);
-        expert_return = reference_return(expert, make, config.schedule);
-      }
+      result.random_return = random_reference_return(config);  // once per process
+      if (!expert_return_known)
+        if (const std::optional<double> r = expert_reference_return(config)) expert_return = *r;
     }
     result.expert_return = expert_return;
     throw_if_interrupted();

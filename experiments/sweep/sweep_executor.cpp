@@ -20,6 +20,7 @@
 #include "base/input_error.h"
 #include "experiments/config/experiment_config.h"
 #include "experiments/runner/interrupt.h"
+#include "experiments/runner/reference_returns.h"
 #include "experiments/runner/run_demonstrations.h"
 #include "experiments/sweep/child_process.h"
 #include "experiments/sweep/shared_demonstrations.h"
@@ -206,13 +207,17 @@ class Executor {
  private:
   fs::path run_dir(const SweepRun& run) const { return out_ / "runs" / run.id; }
 
-  /// Reads the runs' datasets once, here, for the forked runs to share (dataset_memo.h). A
-  /// dataset that fails to read is left to the runs, which record the error each as they would
-  /// without this.
+  /// Reads the runs' datasets and computes their reference returns once, here, for the forked
+  /// runs to share (dataset_memo.h, reference_returns.h). What fails is left to the runs, which
+  /// record the error each as they would without this.
   static void preload_for_forked_runs(const std::vector<config::ExperimentConfig>& configs) {
     for (const config::ExperimentConfig& c : configs) {
       try {
         runner::preload_run_demonstrations(c);
+      } catch (const InputError&) {
+      }
+      try {
+        runner::preload_reference_returns(c);
       } catch (const InputError&) {
       }
     }

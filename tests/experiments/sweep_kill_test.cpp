@@ -55,7 +55,11 @@ void check_no_partial_runs(const fs::path& curves) {
 TEST_CASE("sweeps killed with SIGKILL at any moment resume to the uninterrupted result",
           "[.slow][sweep][cli]") {
   TempDir dir("sweep-kill");
-  write_text(dir.path / "s.yaml", tiny_sweep_yaml(3));  // 12 runs
+  // 24 runs of random and expert actions: each takes milliseconds once forked (their reference
+  // returns are computed before the fork), so there must be enough of them for five kills to
+  // land before the last one finishes.
+  constexpr size_t kRuns = 24;
+  write_text(dir.path / "s.yaml", tiny_sweep_yaml(6));
   const std::string config = dir.str() + "/s.yaml";
   const auto whole = run_ilpo("sweep " + config + " --jobs 2 --out " + dir.str() + "/whole");
   REQUIRE(whole.status == 0);
@@ -76,7 +80,7 @@ TEST_CASE("sweeps killed with SIGKILL at any moment resume to the uninterrupted 
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
     while (more > 0 && records() < target && std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    std::this_thread::sleep_for(std::chrono::milliseconds(30 * attempt));
+    std::this_thread::sleep_for(std::chrono::milliseconds(5 * attempt));
     // Alternately the whole process group, and the sweep alone (its runs must die with it).
     ::kill(attempt++ % 2 ? pid : -pid, SIGKILL);
     int status = 0;
@@ -84,7 +88,7 @@ TEST_CASE("sweeps killed with SIGKILL at any moment resume to the uninterrupted 
     INFO("kill " << attempt << ", " << records() << " records");
     check_no_partial_runs(fs::path(out) / "curves.csv");
   }
-  CHECK(records() < 12);  // the kills did interrupt the sweep
+  CHECK(records() < kRuns);  // the kills did interrupt the sweep
   const auto resumed = run_ilpo("sweep " + config + " --jobs 2 --out " + out);
   INFO(resumed.output);
   REQUIRE(resumed.status == 0);
