@@ -31,6 +31,18 @@ inline const CLI::Validator kPositive = detail::number_above(0, false, "a number
 /// A finite number >= 0.
 inline const CLI::Validator kNonNegative = detail::number_above(0, true, "a number >= 0");
 
+/// A finite number in [0, 1].
+inline const CLI::Validator kProbability(
+    [](std::string& value) -> std::string {
+      char* end = nullptr;
+      errno = 0;
+      const double v = std::strtod(value.c_str(), &end);
+      const bool ok =
+          !value.empty() && end != nullptr && *end == '\0' && errno == 0 && v >= 0.0 && v <= 1.0;
+      return ok ? "" : "expected a probability 0 .. 1, got '" + value + "'";
+    },
+    "a probability 0 .. 1");
+
 /// A seed: decimal digits only, at most 2^64 - 1.
 inline const CLI::Validator kSeed(
     [](std::string& value) -> std::string {

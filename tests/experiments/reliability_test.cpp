@@ -16,12 +16,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/atomic_file.h"
+#include "base/input_error.h"
 #include "child_process.h"
 #include "cli_support.h"
-#include "base/input_error.h"
 #include "experiments/runner/learning_curve.h"
 #include "experiments/runner/run_record.h"
-#include "base/atomic_file.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -633,6 +633,8 @@ TEST_CASE("command-line numbers and link loops are refused with one line and exi
        "expected a number > 0"},
       {"eval x.pt --env CartPole-v1 --episodes 0", "expected a number > 0"},
       {"eval x.pt --env CartPole-v1 --seed -1", "expected a seed"},
+      {"eval x.pt --env CartPole-v1 --epsilon 1.5", "expected a probability 0 .. 1"},
+      {"eval x.pt --env CartPole-v1 --max-steps -3", "expected a number >= 0"},
       {"eval x.pt --env CartPole-v1 --seed 18446744073709551616", "expected a seed"},
       {"eval " + loop + " --env CartPole-v1", "Too many levels of symbolic links"},
       {"run --set demos.path=" + loop + " --out " + tmp.str() + "/out", "symbolic links"},

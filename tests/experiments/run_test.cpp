@@ -70,6 +70,16 @@ TEST_CASE("an ILPO run saves checkpoints that ilpo eval loads and plays", "[run]
   INFO(e.output);
   CHECK(e.status == 0);
   CHECK_THAT(e.output, Catch::Contains("over 3 episodes"));
+  // Under a run's other protocol: episodes capped at 7 steps (CartPole's return is its length),
+  // half the actions random.
+  const auto capped = run_ilpo(
+      "eval " + out + "/seed_0 --env CartPole-v1 --episodes 3 --epsilon 0.5 --max-steps 7");
+  INFO(capped.output);
+  CHECK(capped.status == 0);
+  CHECK_THAT(capped.output, Catch::Contains("random actions 0.5, step cap 7"));
+  const size_t at = capped.output.find(": return ");
+  REQUIRE(at != std::string::npos);
+  CHECK(std::stod(capped.output.substr(at + 9)) <= 7.0);
   const auto wrong = run_ilpo("eval " + out + "/seed_0 --env Acrobot-v1 --episodes 3");
   CHECK(wrong.status == 2);
   const auto missing = run_ilpo("eval " + dir.str() + "/nothing.pt --env CartPole-v1");
