@@ -26,6 +26,9 @@
 # --set seeds=[S] --set env.params.start_level=L --set ilpo.step1_checkpoint=MODEL_K).
 # `build/ilpo sweep configs/paper/coinrun_original_cpu.yaml --jobs 2` alone runs the easy level
 # with every ILPO row training its own step 1: the same results, 7 times the step-1 time.
+# At the paper's sizes (configs/coinrun_original.yaml; not measured, it needs a GPU): the same
+# sweep or tables with --set env.params.resolution=128 --set device=auto
+# --set ilpo.batch_size=100 --set ilpo.epochs=10 --set demos.generate.steps=37000.
 #
 # Cost, measured on 2026-12-18 on this project's 2-core machine while other work kept its load
 # at about 5 (so expect less on free cores): one shortened run,
