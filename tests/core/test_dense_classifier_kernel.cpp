@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "core_test_utils.h"
+#include "ilpo/common/seeding.h"
 #include "ilpo/methods/bc/bc_policy.h"
 #include "ilpo/methods/bco/bco_networks.h"
 #include "ilpo/methods/common/classifier_trainer.h"
@@ -112,6 +113,10 @@ TEST_CASE("the dense classifier pass computes autograd's losses and gradients",
 
 TEST_CASE("training and predicting with the dense classifier pass follow autograd",
           "[bc][bco][kernel]") {
+  // One BLAS thread, as runs use (config `threads`): OpenBLAS's own pool (2 threads here unless
+  // OPENBLAS_NUM_THREADS says otherwise) rounds some products differently, and 200 Adam updates
+  // carry that to a 0.6% difference in the inverse model's parameters, past the tolerance below.
+  ilpo::common::set_torch_threads(1);
   for (const Net net : {Net::BcoPolicy, Net::InverseModel}) {
     CAPTURE(static_cast<int>(net));
     torch::manual_seed(2);
