@@ -73,6 +73,11 @@ def final_returns(path):
     return out
 
 
+def no_finished_runs(path):
+    with open(path) as f:
+        return sum(1 for line in f if line.strip()) <= 1
+
+
 def mean_std(values):
     mean = sum(values) / len(values)
     if len(values) < 2:
@@ -96,6 +101,10 @@ def main():
             for entry in sorted(os.listdir(base)):
                 path = os.path.join(base, entry, "curves.csv")
                 if not os.path.isfile(path):
+                    continue
+                if no_finished_runs(path):  # a sweep still running writes its header first
+                    print(f"coinrun_original_table.py: {path}: no finished run yet, left out",
+                          file=sys.stderr)
                     continue
                 for name, values in final_returns(path).items():
                     returns.setdefault(name, []).extend(values)

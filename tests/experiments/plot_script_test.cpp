@@ -97,9 +97,15 @@ TEST_CASE("coinrun_original_table.py: mean ± std of the final return per level,
     in.close();
     std::ofstream(path) << kept.str();
   }
+  // A sweep still running (its header written, no run finished) is left out, and said so.
+  const auto running = dir.path / "greedy" / "2" / "s0";
+  std::filesystem::create_directories(running);
+  std::ofstream(running / "curves.csv") << "run,ilpo.act\n";
   const auto ok = run_shell(test_python() + " " + script + " " + dir.str());
   INFO(ok.output);
   REQUIRE(ok.status == 0);
+  CHECK_THAT(ok.output, Catch::Contains("greedy/2/s0/curves.csv: no finished run yet, left out"));
+  CHECK(ok.output.find("greedy evaluation") == std::string::npos);
   CHECK_THAT(ok.output, Catch::Contains("CoinRun easy (level 2), the paper's evaluation"));
   CHECK_THAT(ok.output, Catch::Contains("| ILPO, the paper's step 2 | 6.00 ± 2.83 | 2 | 0/2 |"));
   CHECK_THAT(ok.output, Catch::Contains("| planner (the expert) | 10.00 ± 0.00 | 2 | 2/2 |"));
