@@ -44,6 +44,35 @@ torch::Tensor ConvGeneratorImpl::forward(const torch::Tensor& embedding,
   return decode(embedding, all.unsqueeze(0).expand({embedding.size(0), options_.latents}), skips);
 }
 
+torch::Tensor ConvGeneratorImpl::first_level(const torch::Tensor& state, const torch::Tensor& table,
+                                             const torch::Tensor& latents) {
+  const int64_t batch = state.size(0), k = latents.size(1), c = state.size(1), h = state.size(2),
+                w = state.size(3), l = table.size(1);
+  torch::nn::ConvTranspose2d& deconv = deconvs_[0];
+  if (!options_.split_first_layer) {
+    const torch::Tensor latent = table.index_select(0, latents.reshape({-1}));  // B*K x l
+    const torch::Tensor x =
+        torch::cat({state.unsqueeze(1).expand({batch, k, c, h, w}),
+                    latent.reshape({batch, k, l, 1, 1}).expand({batch, k, l, h, w})},
+                   2)
+            .reshape({batch * k, c + l, h, w});
+    return deconv->forward(x);
+  }
+  // A transposed convolution is linear in its input's channels: the state's channels are
+  // deconvolved once per row and each latent's tiled map once per latent, then added, instead
+  // of deconvolving B x K concatenated copies.
+  const torch::Tensor& weight = deconv->weight;  // (c + l) x out x 4 x 4
+  const torch::Tensor from_state =
+      torch::conv_transpose2d(state, weight.narrow(0, 0, c), deconv->bias, 2, 1);
+  const torch::Tensor from_latents = torch::conv_transpose2d(
+      table.reshape({table.size(0), l, 1, 1}).expand({table.size(0), l, h, w}),
+      weight.narrow(0, c, l), {}, 2, 1);  // Z x out x 2h x 2w
+  const torch::Tensor chosen = from_latents.index_select(0, latents.reshape({-1}));
+  const int64_t out = from_state.size(1), h2 = from_state.size(2), w2 = from_state.size(3);
+  return (chosen.view({batch, k, out, h2, w2}) + from_state.unsqueeze(1))
+      .view({batch * k, out, h2, w2});
+}
+
 torch::Tensor ConvGeneratorImpl::decode(const torch::Tensor& embedding,
                                         const torch::Tensor& latents,
                                         const std::vector<torch::Tensor>& skips) {
@@ -51,22 +80,18 @@ torch::Tensor ConvGeneratorImpl::decode(const torch::Tensor& embedding,
   const double leak = options_.leak;
   const int64_t batch = embedding.size(0), k = latents.size(1);
   const int64_t c = layout_.embedding_shape[0], h = layout_.embedding_shape[1],
-                w = layout_.embedding_shape[2], l = options_.latent_embedding;
+                w = layout_.embedding_shape[2];
   // fc_latent applied to eye(Z) is its weight's transpose plus the bias: Z x latent_embedding.
   const torch::Tensor table = torch::leaky_relu(fc_latent->weight.t() + fc_latent->bias, leak);
-  const torch::Tensor latent = table.index_select(0, latents.reshape({-1}));  // B*K x l
-  const torch::Tensor state = torch::leaky_relu(embedding, leak).reshape({batch, 1, c, h, w});
-  torch::Tensor x = torch::cat({state.expand({batch, k, c, h, w}),
-                                latent.reshape({batch, k, l, 1, 1}).expand({batch, k, l, h, w})},
-                               2)
-                        .reshape({batch * k, c + l, h, w});
+  const torch::Tensor state = torch::leaky_relu(embedding, leak).reshape({batch, c, h, w});
   const size_t levels = deconvs_.size();
   if (options_.skip_connections && skips.size() != levels - 1)
     throw InputError("conv generator: skip connections need the encoder's " +
                      std::to_string(levels - 1) + " level maps, got " +
                      std::to_string(skips.size()));
+  torch::Tensor x;
   for (size_t i = 0; i < levels; ++i) {
-    torch::Tensor y = deconvs_[i]->forward(x);
+    torch::Tensor y = i == 0 ? first_level(state, table, latents) : deconvs_[i]->forward(x);
     if (options_.skip_connections && i > 0) {
       // The skip's part depends on the state alone: computed once per row, added to its K.
       const torch::Tensor from_skip = skip_deconvs_[i - 1]->forward(skips[levels - 1 - i]);

@@ -25,9 +25,10 @@ struct GeneratorOptions {
   /// Conv: the encoder's conv_channels (empty: the default stack), from which the generator
   /// takes the embedding's C x h x w shape and mirrors its widths back up.
   std::vector<int64_t> conv_channels;
-  /// MLP: compute the first decoder layer as W_e·lrelu(E) + W_z·lrelu(latent) broadcast over
-  /// B x Z instead of materialising the B x Z x (E + latent) concatenation. Same parameters and
-  /// the same function; only the speed differs.
+  /// Compute the first decoder layer as W_e·lrelu(E) + W_z·lrelu(latent) broadcast over B x Z
+  /// instead of materialising the B x Z x (E + latent) concatenation (MLP: FC; conv: the first
+  /// deconvolution). Same parameters and the same function; only the speed (and float rounding)
+  /// differs.
   bool split_first_layer = true;
   /// MLP: the authors' code's generator (ashedwards/ILPO): the first layer over [lrelu(E(s)),
   /// latent embedding] is a linear FC back to the embedding's width, followed by lrelu and

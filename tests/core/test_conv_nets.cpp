@@ -238,3 +238,39 @@ TEST_CASE("step 1's winners-only pass has the losses and gradients of the full o
           1e-12 + 1e-9 * g.abs().max().item<double>());
   }
 }
+
+TEST_CASE("G's split first deconvolution is the concatenated one", "[conv]") {
+  // The same weights with split_first_layer on and off: outputs and every gradient, in double
+  // precision (the summation orders differ), for all latents and for chosen ones.
+  torch::manual_seed(11);
+  nets::LatentModelOptions split = conv_model(32, 3), joined = conv_model(32, 3);
+  joined.split_first_layer = false;
+  nets::LatentModel a(split), b(joined);
+  a->to(torch::kFloat64);
+  b->to(torch::kFloat64);
+  {
+    torch::NoGradGuard no_grad;
+    const auto from = a->named_parameters();
+    for (auto& p : b->named_parameters()) p.value().copy_(from[p.key()]);
+  }
+  const torch::Tensor s = torch::rand({5, 3, 32, 32}, torch::kFloat64);
+  const torch::Tensor chosen = torch::tensor({2, 0, 1, 1, 2}, torch::kInt64).unsqueeze(1);
+  for (const bool all_latents : {true, false}) {
+    INFO("all latents " << all_latents);
+    const auto output = [&](nets::LatentModel& m) {
+      const nets::EncoderFeatures f = m->encoder->forward_features(s);
+      return all_latents ? m->generator->forward(f.embedding, f.levels)
+                         : m->generator->decode(f.embedding, chosen, f.levels);
+    };
+    const torch::Tensor ya = output(a), yb = output(b);
+    CHECK((ya - yb).abs().max().item<double>() <= 1e-12 * yb.abs().max().item<double>());
+    const torch::Tensor weights = torch::rand_like(ya);
+    const auto ga = test::gradients_by_name(a, (ya * weights).sum());
+    const auto gb = test::gradients_by_name(b, (yb * weights).sum());
+    for (const auto& [name, g] : gb) {
+      INFO(name);
+      CHECK((ga.at(name) - g).abs().max().item<double>() <=
+            1e-12 + 1e-9 * g.abs().max().item<double>());
+    }
+  }
+}
