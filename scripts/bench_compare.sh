@@ -33,7 +33,7 @@ while [[ $# -gt 0 ]]; do
     --two-threads) thread_counts=(1 2); shift ;;
     --ref-steps) ref_steps="$2"; shift 2 ;;
     --) shift; extra=("$@"); break ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
     *) echo "bench_compare: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
