@@ -1,7 +1,8 @@
 // `ilpo eval CHECKPOINT --env NAME --episodes N`: greedy episodes of any method's saved policy
 // (methods::load_policy: ILPO's step 2, BC, BCO, LAPO, or a plug-in method's), optionally under
 // a run's other evaluation protocol (--epsilon, --max-steps: schedule.eval_epsilon and
-// schedule.eval_max_steps, drawn from the same seed stream as a run's evaluations).
+// schedule.eval_max_steps, through the runner's own evaluation_options; the random actions come
+// from --seed's kEvalRandomActions stream).
 #include <cstdio>
 
 #include "base/input_error.h"
@@ -9,6 +10,7 @@
 #include "envs/registry.h"
 #include "experiments/cli/cli_checks.h"
 #include "experiments/cli/commands.h"
+#include "experiments/runner/evaluation_protocol.h"
 #include "ilpo/eval/greedy_eval.h"
 #include "ilpo/methods/saved_policy.h"
 #include "ilpo/seed_streams.h"
@@ -33,11 +35,13 @@ void run_eval(const EvalArgs& args) {
   const envs::VectorEnv::Factory make = [&] { return envs::make_env(args.env, params); };
   const auto policy = methods::load_policy(args.checkpoint, args.device);
   policy->check_fits(make()->spec());
-  eval::GreedyEvalOptions options{args.episodes, args.seed, 1};
-  options.epsilon = args.epsilon;
-  options.epsilon_seed = envs::derive_seed(args.seed, seed_streams::kEvalRandomActions);
-  options.max_steps = args.max_steps;
-  const auto result = eval::evaluate_greedy(*policy, make, options);
+  config::ScheduleConfig protocol_keys;  // the run's evaluation keys, from the command line
+  protocol_keys.eval_epsilon = args.epsilon;
+  protocol_keys.eval_max_steps = args.max_steps;
+  const auto result = eval::evaluate_greedy(
+      *policy, make,
+      runner::evaluation_options(protocol_keys, args.episodes, args.seed,
+                                 envs::derive_seed(args.seed, seed_streams::kEvalRandomActions)));
   char protocol[128] = "";
   if (args.epsilon > 0.0 || args.max_steps > 0)
     std::snprintf(protocol, sizeof protocol, "; random actions %g, step cap %d", args.epsilon,
