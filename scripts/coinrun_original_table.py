@@ -1,25 +1,39 @@
 #!/usr/bin/env python3
-"""The CoinRun tables of issue 29 from a directory written by scripts/coinrun_original_tables.sh:
-per level (easy, hard) and evaluation protocol (the paper's, greedy), one row per method and
-step-2 variant, the mean ± standard deviation over runs of the final return (the last
-evaluation's mean over its episodes), with the number of runs and how many of them reached the
-coin in every episode of that evaluation (a final return of 10).
+"""The CoinRun tables of issue 29 from directories written by scripts/coinrun_original_tables.sh:
+per level (easy, hard), one row per method and step-2 variant and, for each evaluation protocol
+(the paper's, greedy), the mean ± standard deviation over runs of the final return (the last
+evaluation's mean over its episodes) and how many runs reached the coin in every episode of that
+evaluation (a final return of 10). Then the runs' count, their mean minutes and, for ILPO, step
+1's label agreement against the chance level.
 
-usage: scripts/coinrun_original_table.py OUT
+usage: scripts/coinrun_original_table.py OUT [OUT ...]
+       scripts/coinrun_original_table.py --keep OUT DEST
 
-OUT/PROTOCOL/LEVEL/s<S>/curves.csv are the per-(level, step-2 seed) sweeps of
-configs/paper/coinrun_original_cpu.yaml. The standard deviation is the sample one (n - 1); with
-one run it is 0. Bad input: one line on stderr, exit status 2.
+OUT/rows/LEVEL/s<S>/curves.csv are the per-(level, step-2 seed) sweeps of
+configs/paper/coinrun_original_cpu.yaml; each run's curve holds both protocols (return_mean: the
+paper's; greedy_return_mean: schedule.greedy_eval_episodes). A sweep's minutes come from its
+runs' completion records (runs/*/sweep_run.json), or from the seconds.csv that --keep writes.
+The standard deviation is the sample one (n - 1); with one run it is 0.
+
+--keep copies each finished sweep below OUT/rows (every run's record says ok) to
+DEST/rows/LEVEL/s<S>: its curves.csv and a seconds.csv of run, seconds. It refuses to replace a
+different curves.csv. Bad input: one line on stderr, exit status 2.
 """
+import csv
+import glob
+import json
 import math
 import os
+import shutil
 import sys
+import tempfile
 
 from curves_csv import BadInput, read_rows
 
-PROTOCOLS = (("paper", "the paper's evaluation: 10 episodes of at most 200 steps, 10% random "
-                       "actions"),
-             ("greedy", "greedy evaluation: 10 episodes to the level's limit, no random actions"))
+PROTOCOLS = (("return_mean", "paper's evaluation"), ("greedy_return_mean", "greedy"))
+PROTOCOL_TEXT = ("the paper's evaluation: 10 episodes of at most 200 steps, 10% random actions; "
+                 "greedy: one episode to the level's 1,000-step limit (10 for random actions), "
+                 "no random actions")
 LEVELS = (("2", "easy (level 2)"), ("2973", "hard (level 2973)"))
 
 # Row order and names; a row is told by the swept keys its runs set (configs/paper/
@@ -34,11 +48,8 @@ ROWS = (
     ("ilpo", {"schedule.train_episode_steps": "50"},
      "ILPO + 50-step training episodes (free resets)"),
     ("ilpo", {"ilpo.act": "marginal", "ilpo.outcome_memory": "true",
-              "ilpo.reset_on_misfit": "true", "schedule.train_episode_steps": "50",
-              "ilpo.epsilon": ""}, "ILPO, all four additions (free resets)"),
-    ("ilpo", {"ilpo.act": "marginal", "ilpo.outcome_memory": "true",
-              "ilpo.reset_on_misfit": "true", "schedule.train_episode_steps": "50",
-              "ilpo.epsilon": "0.05"}, "ILPO, all four, epsilon 0.05 (the procgen config; free resets)"),
+              "ilpo.reset_on_misfit": "true", "schedule.train_episode_steps": "50"},
+     "ILPO, all four additions (free resets)"),
     ("bco", {}, "BCO, the same budget"),
     ("expert", {}, "planner (the expert)"),
     ("random", {}, "random actions"),
@@ -56,26 +67,61 @@ def row_name(row):
     return None
 
 
-def final_returns(path):
-    """{row name: [final return of each run]} of one sweep's merged curves.csv."""
-    header, rows = read_rows(path)
+def number(path, row, column):
+    try:
+        return float(row[column])
+    except (KeyError, TypeError, ValueError):
+        raise BadInput(f"{path}: run {row.get('run')}: column {column} is not a number; "
+                       "expected the curves of configs/paper/coinrun_original_cpu.yaml's sweep")
+
+
+def final_rows(path):
+    """{run id: its last curve row} of one sweep's merged curves.csv."""
+    _, rows = read_rows(path)
     last = {}
     for row in rows:
         run = row.get("run") or f"{row['method']}__s{row['seed']}"
         if run not in last or row["interactions"] >= last[run]["interactions"]:
             last[run] = row
-    out = {}
-    for run, row in last.items():
-        name = row_name(row)
-        if name is None:
-            raise BadInput(f"{path}: run {run} is none of the table's rows")
-        out.setdefault(name, []).append(row["return_mean"])
-    return out
+    return last
+
+
+def run_records(sweep):
+    """{run id: completion record} below a sweep directory (runs/<id>/sweep_run.json)."""
+    records = {}
+    for path in glob.glob(os.path.join(sweep, "runs", "*", "sweep_run.json")):
+        try:
+            with open(path) as f:
+                records[os.path.basename(os.path.dirname(path))] = json.load(f)
+        except (OSError, ValueError) as e:
+            raise BadInput(f"{path}: not a readable completion record ({e})")
+    return records
+
+
+def run_seconds(sweep):
+    """{run id: seconds}: from the completion records, or from a kept seconds.csv."""
+    kept = os.path.join(sweep, "seconds.csv")
+    if os.path.isfile(kept):
+        with open(kept, newline="") as f:
+            try:
+                return {r["run"]: float(r["seconds"]) for r in csv.DictReader(f)}
+            except (KeyError, TypeError, ValueError):
+                raise BadInput(f"{kept}: expected the columns run, seconds")
+    return {run: float(r.get("seconds", 0.0)) for run, r in run_records(sweep).items()
+            if r.get("status") == "ok"}
 
 
 def no_finished_runs(path):
     with open(path) as f:
         return sum(1 for line in f if line.strip()) <= 1
+
+
+def sweeps(outs, level):
+    """The sweep directories of a level below every OUT, in order."""
+    found = []
+    for out in outs:
+        found += sorted(glob.glob(os.path.join(out, "rows", level, "s*")))
+    return [s for s in found if os.path.isfile(os.path.join(s, "curves.csv"))]
 
 
 def mean_std(values):
@@ -85,46 +131,110 @@ def mean_std(values):
     return mean, math.sqrt(sum((v - mean) ** 2 for v in values) / (len(values) - 1))
 
 
-def main():
-    if len(sys.argv) != 2 or sys.argv[1].startswith("-"):
-        sys.exit(__doc__)
-    out = sys.argv[1]
+def cell(values):
+    mean, std = mean_std(values)
+    coin = sum(1 for v in values if v >= 10.0 - 1e-9)
+    return f"{mean:.2f} ± {std:.2f} | {coin}/{len(values)}"
+
+
+def table(outs):
+    for out in outs:
+        if not os.path.isdir(out):
+            raise BadInput(f"{out}: not a directory")
+    printed = 0
+    for level, level_text in LEVELS:
+        results = {}  # row name -> list of (final row, seconds)
+        agreement = []
+        for sweep in sweeps(outs, level):
+            path = os.path.join(sweep, "curves.csv")
+            if no_finished_runs(path):  # a sweep still running writes its header first
+                print(f"coinrun_original_table.py: {path}: no finished run yet, left out",
+                      file=sys.stderr)
+                continue
+            seconds = run_seconds(sweep)
+            for run, row in final_rows(path).items():
+                name = row_name(row)
+                if name is None:
+                    raise BadInput(f"{path}: run {run} is none of the table's rows")
+                results.setdefault(name, []).append((path, row, seconds.get(run)))
+                if name == ROWS[0][2] and row.get("step1_val_label_agreement"):
+                    agreement.append((number(path, row, "step1_val_label_agreement"),
+                                      number(path, row, "step1_val_label_chance")))
+        if not results:
+            continue
+        print(f"### CoinRun {level_text}\n\n{PROTOCOL_TEXT}.\n")
+        print("| row | paper's evaluation, mean ± std | at the coin | greedy, mean ± std | "
+              "at the coin | runs | minutes a run |")
+        print("| --- | ---: | ---: | ---: | ---: | ---: | ---: |")
+        for _, _, name in ROWS:
+            if name not in results:
+                continue
+            runs = results[name]
+            cells = [cell([number(p, r, column) for p, r, _ in runs]) for column, _ in PROTOCOLS]
+            times = [s for _, _, s in runs if s is not None]
+            minutes = f"{sum(times) / len(times) / 60:.1f}" if times else "?"
+            print(f"| {name} | {cells[0]} | {cells[1]} | {len(runs)} | {minutes} |")
+        if agreement:
+            a = sum(x for x, _ in agreement) / len(agreement)
+            c = sum(y for _, y in agreement) / len(agreement)
+            better = sum(1 for x, y in agreement if x > y + 1e-9)
+            print(f"\nStep 1's validation label agreement with the planner's actions: mean {a:.3f} "
+                  f"against {c:.3f} for labels without information, above it on {better} of "
+                  f"{len(agreement)} models.")
+        print()
+        printed += 1
+    if not printed:
+        raise BadInput(f"{', '.join(outs)}: no rows/LEVEL/s*/curves.csv below it "
+                       "(written by scripts/coinrun_original_tables.sh run)")
+
+
+def keep(out, dest):
     if not os.path.isdir(out):
         raise BadInput(f"{out}: not a directory")
-    printed = 0
-    for protocol, protocol_text in PROTOCOLS:
-        for level, level_text in LEVELS:
-            base = os.path.join(out, protocol, level)
-            if not os.path.isdir(base):
+    kept = 0
+    for level, _ in LEVELS:
+        for sweep in sweeps([out], level):
+            records = run_records(sweep)
+            listed = os.path.join(sweep, "sweep.yaml")
+            runs = len(glob.glob(os.path.join(sweep, "runs", "*")))
+            if not records or not os.path.isfile(listed) or len(records) < runs or any(
+                    r.get("status") != "ok" for r in records.values()):
+                print(f"coinrun_original_table.py: {sweep}: not finished, not kept",
+                      file=sys.stderr)
                 continue
-            returns = {}
-            for entry in sorted(os.listdir(base)):
-                path = os.path.join(base, entry, "curves.csv")
-                if not os.path.isfile(path):
-                    continue
-                if no_finished_runs(path):  # a sweep still running writes its header first
-                    print(f"coinrun_original_table.py: {path}: no finished run yet, left out",
-                          file=sys.stderr)
-                    continue
-                for name, values in final_returns(path).items():
-                    returns.setdefault(name, []).extend(values)
-            if not returns:
+            target = os.path.join(dest, "rows", level, os.path.basename(sweep))
+            source_curves = os.path.join(sweep, "curves.csv")
+            with open(source_curves, "rb") as f:
+                curves = f.read()
+            old = os.path.join(target, "curves.csv")
+            if os.path.isfile(old):
+                with open(old, "rb") as f:
+                    if f.read() != curves:
+                        raise BadInput(f"{old}: differs from {source_curves}; not replaced")
                 continue
-            print(f"### CoinRun {level_text}, {protocol_text}\n")
-            print("| row | final return, mean ± std | runs | runs with every episode at the coin |")
-            print("| --- | ---: | ---: | ---: |")
-            for _, _, name in ROWS:
-                if name not in returns:
-                    continue
-                values = returns[name]
-                mean, std = mean_std(values)
-                coin = sum(1 for v in values if v >= 10.0 - 1e-9)
-                print(f"| {name} | {mean:.2f} ± {std:.2f} | {len(values)} | {coin}/{len(values)} |")
-            print()
-            printed += 1
-    if not printed:
-        raise BadInput(f"{out}: no PROTOCOL/LEVEL/s*/curves.csv below it "
-                       "(written by scripts/coinrun_original_tables.sh run)")
+            os.makedirs(target, exist_ok=True)
+            seconds = "run,seconds\n" + "".join(
+                f"{run},{float(r.get('seconds', 0.0)):.1f}\n" for run, r in sorted(records.items()))
+            # Written, then renamed: a stopped copy leaves no half a file.
+            for name, data in (("seconds.csv", seconds.encode()), ("curves.csv", curves)):
+                fd, tmp = tempfile.mkstemp(dir=target, prefix=f".{name}.")
+                with os.fdopen(fd, "wb") as f:
+                    f.write(data)
+                os.replace(tmp, os.path.join(target, name))
+            print(f"kept {sweep} in {target}")
+            kept += 1
+    print(f"{kept} sweep(s) kept")
+
+
+def main():
+    args = sys.argv[1:]
+    if args and args[0] == "--keep":
+        if len(args) != 3:
+            sys.exit(__doc__)
+        return keep(args[1], args[2])
+    if not args or any(a.startswith("-") for a in args):
+        sys.exit(__doc__)
+    table(args)
 
 
 if __name__ == "__main__":

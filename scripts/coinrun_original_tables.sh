@@ -3,38 +3,46 @@
 # (configs/paper/coinrun_original_cpu.yaml), with each step-1 model trained once and reused by
 # every ILPO row and both evaluation protocols.
 #
-#   scripts/coinrun_original_tables.sh run OUT [--models N] [--streams 1|2] [--jobs J]
-#                                      [--ilpo BINARY] [--set KEY=VALUE ...]
-#   scripts/coinrun_original_tables.sh table OUT
+#   scripts/coinrun_original_tables.sh run OUT [--models N] [--first K] [--streams 1|2]
+#                                      [--jobs J] [--ilpo BINARY] [--set KEY=VALUE ...]
+#   scripts/coinrun_original_tables.sh table OUT [OUT ...]
+#   scripts/coinrun_original_tables.sh keep OUT DEST
 #
-# run: (1) step 1 only, seeds 0..N-1 on both levels (configs/paper/coinrun_original_step1_cpu.yaml,
-# OUT/step1); (2) for each level L (2: easy, 2973: hard), model K and step-2 stream S (S = K, and
-# with --streams 2 also the held-out S = K + N), the rows sweep of
-# configs/paper/coinrun_original_cpu.yaml with --set seeds=[S] and ilpo.step1_checkpoint set to
-# model K, once under the paper's evaluation (OUT/paper/L/sS) and once under greedy evaluation
-# (schedule.eval_epsilon=0, schedule.eval_max_steps=0: OUT/greedy/L/sS). BCO, the planner and
-# random actions run with the same seeds S. Every sweep resumes: run the same command again after
-# an interruption. The --set overrides go to every run (e.g. a tiny pipeline check:
-# --set demos.generate.steps=600 --set ilpo.epochs=1 --set schedule.interactions=20).
-# table: prints scripts/coinrun_original_table.py OUT (mean ± std of the final return per level,
-# protocol and row).
-# Defaults: --models 10 --streams 1 --jobs 2 --ilpo build/ilpo.
+# run: for each model K = first..N-1: (1) its step 1 on both levels, seed K
+# (configs/paper/coinrun_original_step1_cpu.yaml, OUT/step1/mK); (2) for each level L (2: easy,
+# 2973: hard) and step-2 stream S (S = K, and with --streams 2 also the held-out S = K + N), the
+# rows sweep of configs/paper/coinrun_original_cpu.yaml with --set seeds=[S] and
+# ilpo.step1_checkpoint set to model K (OUT/rows/L/sS). Each of its runs evaluates under both
+# protocols: the paper's (return_mean) and greedy (schedule.greedy_eval_episodes:
+# greedy_return_mean). BCO, the planner and random actions run with the same seeds S. Both
+# levels of model K come before model K + 1, so a stopped run leaves whole models; --first K
+# goes on from model K in a new OUT once `keep` has saved the earlier ones. Every sweep resumes:
+# run the same command again after an interruption. The --set overrides go to every run (e.g. a
+# tiny pipeline check: --set demos.generate.steps=600 --set ilpo.epochs=1
+# --set schedule.interactions=20).
+# table: prints scripts/coinrun_original_table.py OUT... (mean ± std of the final return per
+# level, protocol and row, over every finished sweep below the OUTs).
+# keep: copies each finished rows sweep's merged curves.csv from OUT to DEST/rows/L/sS (the
+# repository keeps its measured ones in docs/results/coinrun_original), refusing to overwrite a
+# different one.
+# Defaults: --models 10 --first 0 --streams 1 --jobs 2 --ilpo build/ilpo.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-usage() { sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,28p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 [ $# -ge 2 ] || usage
-mode=$1 out=$2
-shift 2
+mode=$1
 case $mode in
-  table) [ $# -eq 0 ] || usage; exec python3 scripts/coinrun_original_table.py "$out" ;;
-  run) ;;
+  table) shift; exec python3 scripts/coinrun_original_table.py "$@" ;;
+  keep) [ $# -eq 3 ] || usage; exec python3 scripts/coinrun_original_table.py --keep "$2" "$3" ;;
+  run) out=$2; shift 2 ;;
   *) usage ;;
 esac
-models=10 streams=1 jobs=2 ilpo=build/ilpo
+models=10 first=0 streams=1 jobs=2 ilpo=build/ilpo
 sets=()
 while [ $# -gt 0 ]; do
   case $1 in
     --models) models=$2; shift 2 ;;
+    --first) first=$2; shift 2 ;;
     --streams) streams=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --ilpo) ilpo=$2; shift 2 ;;
@@ -43,31 +51,27 @@ while [ $# -gt 0 ]; do
   esac
 done
 [[ $models =~ ^[1-9][0-9]*$ ]] || { echo "--models: expected a count >= 1" >&2; exit 2; }
+[[ $first =~ ^[0-9]+$ ]] && [ "$first" -lt "$models" ] ||
+  { echo "--first: expected a model index below --models" >&2; exit 2; }
 [[ $streams =~ ^[12]$ ]] || { echo "--streams: expected 1 or 2" >&2; exit 2; }
 levels=(2 2973)
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
 
-echo "== step 1: $models models per level"
-# The user's overrides first, then interactions 0: the step-1 models only.
-"$ilpo" sweep configs/paper/coinrun_original_step1_cpu.yaml --set "seeds=$models" ${sets[@]+"${sets[@]}"} \
-  --set schedule.interactions=0 --jobs "$jobs" --out "$out/step1"
-
-for level in "${levels[@]}"; do
-  for ((k = 0; k < models; k++)); do
-    model="$out/step1/runs/CoinRun__ilpo__start_level-${level}__s$k/seed_$k/ilpo_step1.pt"
+for ((k = first; k < models; k++)); do
+  echo "== step 1: model $k on both levels"
+  # The user's overrides first, then interactions 0: the step-1 models only.
+  "$ilpo" sweep configs/paper/coinrun_original_step1_cpu.yaml --set "seeds=[$k]" \
+    ${sets[@]+"${sets[@]}"} --set schedule.interactions=0 --jobs "$jobs" --out "$out/step1/m$k"
+  for level in "${levels[@]}"; do
+    model="$out/step1/m$k/runs/CoinRun__ilpo__start_level-${level}__s$k/seed_$k/ilpo_step1.pt"
     [ -f "$model" ] || { echo "$model: missing after step 1" >&2; exit 1; }
     for ((stream = 0; stream < streams; stream++)); do
       s=$((k + stream * models))
-      for protocol in paper greedy; do
-        extra=()
-        [ "$protocol" = greedy ] && extra=(--set schedule.eval_epsilon=0 --set schedule.eval_max_steps=0)
-        echo "== level $level, model $k, step-2 seed $s, $protocol evaluation"
-        "$ilpo" sweep configs/paper/coinrun_original_cpu.yaml ${sets[@]+"${sets[@]}"} \
-          --set "seeds=[$s]" --set "env.params.start_level=$level" \
-          --set "ilpo.step1_checkpoint=$model" ${extra[@]+"${extra[@]}"} \
-          --jobs "$jobs" --out "$out/$protocol/$level/s$s"
-      done
+      echo "== level $level, model $k, step-2 seed $s, both evaluation protocols"
+      "$ilpo" sweep configs/paper/coinrun_original_cpu.yaml ${sets[@]+"${sets[@]}"} \
+        --set "seeds=[$s]" --set "env.params.start_level=$level" \
+        --set "ilpo.step1_checkpoint=$model" --jobs "$jobs" --out "$out/rows/$level/s$s"
     done
   done
 done

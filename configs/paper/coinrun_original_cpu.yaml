@@ -8,15 +8,18 @@
 # 100 interactions 10 evaluation episodes of at most 200 steps with 10% random actions
 # (schedule.eval_epsilon 0.1, schedule.eval_max_steps 200). The cases are the table's rows: the
 # paper's step 2, then each of this project's additions switched on alone (reset_on_misfit
-# needs the outcome memory, so its row has both), then all four (with the paper's ε 0.2, and
-# once with the procgen config's 0.05), BCO with the same budget, the planner and random
-# actions. 50-step training episodes and reset_on_misfit restart the level at no interaction's
+# needs the outcome memory, so its row has both), then all four (with the paper's ε 0.2), BCO
+# with the same budget, the planner and random actions. 50-step training episodes and reset_on_misfit restart the level at no interaction's
 # cost: they assume the environment can be restarted at will.
 #
-# Greedy evaluation, the second protocol: the same sweep with
-#   --set schedule.eval_epsilon=0 --set schedule.eval_max_steps=0
-# (no random actions, the level's 1,000-step limit). Training does not depend on the protocol
-# (its random draws have their own seed stream), so both protocols see the same step-2 runs.
+# Greedy evaluation, the second protocol, comes from the same runs: schedule.greedy_eval_episodes
+# below makes every evaluation also play greedily (no random actions, the level's 1,000-step
+# limit), into the curve columns greedy_return_mean and greedy_return_std. Training does not
+# depend on the protocol (the evaluation's random draws have their own seed stream), so one run
+# serves both. One greedy episode, not 10: on one level of the 2018 game nothing but the actions
+# changes an episode (tests/envs/coinrun2018_test.cpp, "plays the same episode from every reset
+# seed"), so ten greedy episodes of a deterministic policy are ten copies of one. Random actions
+# are not deterministic: their row plays 10.
 #
 # The table, each step-1 model trained once and loaded by every ILPO row and both protocols:
 #   scripts/coinrun_original_tables.sh run OUT --models 10 --jobs 2 [--streams 2]
@@ -74,6 +77,7 @@
 # project's code from the 2018 game's source.
 base: ../coinrun_original_cpu.yaml  # the protocol, every key with its source
 name: paper_coinrun_original_cpu
+schedule: {greedy_eval_episodes: 1}  # the greedy protocol beside the paper's (above)
 sweep:
   seeds: 10
   cases:
@@ -84,8 +88,6 @@ sweep:
     - {method: ilpo, schedule.train_episode_steps: 50}                      # + 50-step episodes
     - {method: ilpo, ilpo.act: marginal, ilpo.outcome_memory: true, ilpo.reset_on_misfit: true,
        schedule.train_episode_steps: 50}           # all four
-    - {method: ilpo, ilpo.act: marginal, ilpo.outcome_memory: true, ilpo.reset_on_misfit: true,
-       schedule.train_episode_steps: 50, ilpo.epsilon: 0.05}  # all four, the procgen config's ε
     - {method: bco}                                # BCO, the same demonstrations and budget
     - {method: expert}                             # the planner
-    - {method: random}                             # uniformly random actions
+    - {method: random, schedule.greedy_eval_episodes: 10}  # uniformly random actions

@@ -119,6 +119,11 @@ std::vector<ConfigKey> general_keys(const methods::MethodRegistry& methods) {
        "end evaluation episodes after this many steps, their return so far counted (0: the env's "
        "own limit; the ILPO authors' code: 200); also for the score's reference returns",
        0, 1e9},
+      {"schedule.greedy_eval_episodes", T::Int, "0",
+       "also evaluate greedily (no random actions, the env's own limit) at every evaluation, with "
+       "this many episodes, into the curve columns greedy_return_mean and greedy_return_std (0: "
+       "not): a second protocol from the same training run",
+       0, 100000},
       {"schedule.train_episode_steps", T::Int, "0",
        "end online-phase episodes after this many steps, for every method (0: the env's own "
        "limit; evaluation has schedule.eval_max_steps)",

@@ -70,6 +70,7 @@ ExperimentConfig to_experiment_config(const ConfigTree& tree, const std::string&
   c.schedule.eval_episodes = static_cast<int>(tree.get_int("schedule.eval_episodes"));
   c.schedule.eval_epsilon = tree.get_double("schedule.eval_epsilon");
   c.schedule.eval_max_steps = tree.get_int("schedule.eval_max_steps");
+  c.schedule.greedy_eval_episodes = static_cast<int>(tree.get_int("schedule.greedy_eval_episodes"));
   c.schedule.train_episode_steps = tree.get_int("schedule.train_episode_steps");
   c.schedule.reset_at_eval = tree.get_bool("schedule.reset_at_eval");
 

@@ -36,6 +36,9 @@ struct ScheduleConfig {
   double eval_epsilon = 0.0;
   /// > 0: evaluation episodes end (truncated) after this many steps; 0: the env's own limit.
   int64_t eval_max_steps = 0;
+  /// > 0: every evaluation also runs this many greedy episodes (no random actions, the env's own
+  /// limit), recorded as the metrics greedy_return_mean and greedy_return_std; 0: none.
+  int greedy_eval_episodes = 0;
   /// > 0: online-phase episodes end (truncated) after this many steps; 0: the env's own limit.
   int64_t train_episode_steps = 0;
   /// End the online-phase episode at every evaluation after the first, so training episodes

@@ -14,6 +14,11 @@ eval::GreedyEvalOptions evaluation_options(const config::ScheduleConfig& schedul
   return o;
 }
 
+eval::GreedyEvalOptions greedy_evaluation_options(int episodes, uint64_t seed) {
+  config::ScheduleConfig greedy;  // eval_epsilon 0, eval_max_steps 0
+  return evaluation_options(greedy, episodes, seed, 0);
+}
+
 bool greedy_protocol(const config::ScheduleConfig& schedule) {
   return schedule.eval_epsilon == 0.0 && schedule.eval_max_steps == 0;
 }

@@ -14,6 +14,10 @@ namespace ilpo::runner {
 eval::GreedyEvalOptions evaluation_options(const config::ScheduleConfig& schedule, int episodes,
                                            uint64_t seed, uint64_t random_actions_seed);
 
+/// schedule.greedy_eval_episodes' second protocol: `episodes` copies from `seed`, no random
+/// actions, the env's own limit.
+eval::GreedyEvalOptions greedy_evaluation_options(int episodes, uint64_t seed);
+
 /// No random actions and no cap below the env's own: the protocol a dataset's clean expert
 /// return was measured under.
 bool greedy_protocol(const config::ScheduleConfig& schedule);

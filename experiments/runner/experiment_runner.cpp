@@ -119,7 +119,8 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
   std::vector<CurveRow> rows;
   const uint64_t eval_seed = envs::derive_seed(seed, kEvalEnvs);
   auto evaluate = [&](int64_t interactions) {
-    eval::GreedyEvalResult result;
+    eval::GreedyEvalResult result, greedy;
+    const int greedy_episodes = config.schedule.greedy_eval_episodes;
     {
       const auto timed = phases.measure(Phase::Evaluation);
       // Each evaluation draws its random actions (schedule.eval_epsilon) from its own stream.
@@ -129,6 +130,11 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
           eval::evaluate_greedy(*method, make,
                                 evaluation_options(config.schedule, config.schedule.eval_episodes,
                                                    eval_seed, random_actions));
+      // The second protocol starts its copies from the same seeds, so the two differ only in
+      // the random actions and the step cap.
+      if (greedy_episodes > 0)
+        greedy = eval::evaluate_greedy(*method, make,
+                                       greedy_evaluation_options(greedy_episodes, eval_seed));
     }
     methods::require_finite(
         result.mean, "the evaluation return at " + std::to_string(interactions) + " interactions");
@@ -142,14 +148,23 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
     row.episodes = result.episodes;
     row.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     row.metrics = method->metrics();
+    if (greedy_episodes > 0) {
+      row.metrics.push_back({"greedy_return_mean", greedy.mean});
+      row.metrics.push_back({"greedy_return_std", greedy.std});
+    }
     rows.push_back(row);
     all_rows.push_back(row);
     {
       const auto timed = phases.measure(Phase::Writing);
       hooks.rows_changed(all_rows);
     }
-    spdlog::info("{} seed {} interactions {:>5}: return {:8.2f} ± {:.2f}", config.method, seed,
-                 interactions, result.mean, result.std);
+    if (greedy_episodes > 0)
+      spdlog::info(
+          "{} seed {} interactions {:>5}: return {:8.2f} ± {:.2f} (greedy {:.2f} ± {:.2f})",
+          config.method, seed, interactions, result.mean, result.std, greedy.mean, greedy.std);
+    else
+      spdlog::info("{} seed {} interactions {:>5}: return {:8.2f} ± {:.2f}", config.method, seed,
+                   interactions, result.mean, result.std);
   };
 
   const int64_t budget = method->learns_online() ? config.schedule.interactions : 0;

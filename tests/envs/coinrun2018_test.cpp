@@ -548,3 +548,39 @@ TEST_CASE("coinrun2018 episodes are deterministic, clone and restore exactly",
   }
   CHECK(ends > 0);  // random actions meet hazards (or the coin) on some of these levels
 }
+
+TEST_CASE("coinrun2018 on one level plays the same episode from every reset seed",
+          "[envs][coinrun][coinrun2018]") {
+  // Why configs/paper/coinrun_original_cpu.yaml's greedy protocol runs one episode: with
+  // num_levels 1 nothing but the actions changes an episode, so ten greedy episodes of a
+  // deterministic policy would be ten copies of one.
+  using ilpo::envs::make_env;
+  for (const char* level : {"2", "2973"}) {
+    INFO("level " << level);
+    const ilpo::envs::EnvParams params = {{"rules", "coinrun2018"},
+                                          {"action_set", "original"},
+                                          {"resolution", "64"},
+                                          {"num_levels", "1"},
+                                          {"start_level", level}};
+    auto first = make_env("CoinRun", params);
+    ilpo::envs::Rng draws(5);
+    std::vector<int> actions(300);
+    for (int& a : actions) a = draws.uniform_int(first->spec().num_actions);
+    const auto play = [&](ilpo::envs::Env& env, uint64_t seed) {
+      std::vector<std::vector<uint8_t>> frames{env.reset(seed).pixels};
+      ilpo::envs::StepResult r;
+      for (int a : actions) {
+        env.step(a, r);
+        frames.push_back(r.observation.pixels);
+        frames.back().push_back(static_cast<uint8_t>(r.reward + 1));
+        if (r.terminated || r.truncated) break;
+      }
+      return frames;
+    };
+    const auto reference = play(*first, 0);
+    for (uint64_t seed = 1; seed < 10; ++seed) {
+      auto env = make_env("CoinRun", params);
+      CHECK(play(*env, seed * 7919) == reference);
+    }
+  }
+}

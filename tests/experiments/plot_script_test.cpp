@@ -60,56 +60,81 @@ TEST_CASE("plot_curves.py rejects a file that is not a curves CSV with exit 2 an
   CHECK_FALSE(std::filesystem::exists(png));
 }
 
-TEST_CASE("coinrun_original_table.py: mean ± std of the final return per level, protocol and row",
+TEST_CASE("coinrun_original_table.py: both protocols' final returns per level and row, and keep",
           "[plot][coinrun]") {
   TempDir dir("coinrun-table");
   const std::string header =
-      "run,ilpo.act,ilpo.outcome_memory,ilpo.reset_on_misfit,schedule.train_episode_steps,"
-      "ilpo.epsilon,env,method,seed,interactions,return_mean,return_std,episodes\n";
-  // Two step-2 seeds of the paper's row and of the planner under the paper's protocol on the
-  // easy level; the final evaluation (interactions 20) is the one that counts.
-  for (const int seed : {0, 1}) {
-    const auto sweep = dir.path / "paper" / "2" / ("s" + std::to_string(seed));
+      "run,ilpo.act,ilpo.outcome_memory,ilpo.reset_on_misfit,schedule.train_episode_steps,env,"
+      "method,seed,interactions,return_mean,return_std,episodes,step1_val_label_agreement,"
+      "step1_val_label_chance,greedy_return_mean\n";
+  // Two step-2 seeds of the paper's row and of the planner on the easy level; the final
+  // evaluation (interactions 20) is the one that counts, for each protocol's column.
+  const auto write_sweep = [&](int seed, bool with_unknown_row) {
+    const auto sweep = dir.path / "out" / "rows" / "2" / ("s" + std::to_string(seed));
     std::filesystem::create_directories(sweep);
     const std::string s = std::to_string(seed);
-    std::ofstream(sweep / "curves.csv")
-        << header << "CoinRun__ilpo__act-argmax_latent__s" << s
-        << ",argmax_latent,,,,,CoinRun,ilpo," << s << ",0,0,0,10\n"
-        << "CoinRun__ilpo__act-argmax_latent__s" << s << ",argmax_latent,,,,,CoinRun,ilpo," << s
-        << ",20," << (seed == 0 ? "4" : "8") << ",0,10\n"
-        << "CoinRun__ilpo__act-marginal__outcome_memory-true__s" << s
-        << ",marginal,true,,,,CoinRun,ilpo," << s << ",20,5,0,10\n"
-        << "CoinRun__expert__s" << s << ",,,,,,CoinRun,expert," << s << ",20,10,0,10\n";
-  }
+    const std::string paper = "CoinRun__ilpo__act-argmax_latent__s" + s;
+    std::ofstream curves(sweep / "curves.csv");
+    curves << header << paper << ",argmax_latent,,,,CoinRun,ilpo," << s << ",0,0,0,10,0.7,0.7,0\n"
+           << paper << ",argmax_latent,,,,CoinRun,ilpo," << s << ",20," << (seed == 0 ? "4" : "8")
+           << ",0,10," << (seed == 0 ? "0.8" : "0.7") << ",0.7," << (seed == 0 ? "10" : "0") << "\n"
+           << "CoinRun__expert__s" << s << ",,,,,CoinRun,expert," << s << ",20,10,0,10,,,10\n";
+    if (with_unknown_row)
+      curves << "CoinRun__ilpo__act-marginal__outcome_memory-true__s" << s
+             << ",marginal,true,,,CoinRun,ilpo," << s << ",20,5,0,10,,,5\n";
+    for (const std::string run : {paper, "CoinRun__expert__s" + s}) {
+      std::filesystem::create_directories(sweep / "runs" / run);
+      std::ofstream(sweep / "runs" / run / "sweep_run.json")
+          << "{\"status\": \"" << (seed == 1 && run == paper ? "failed" : "ok")
+          << "\", \"seconds\": 120}";
+    }
+    std::ofstream(sweep / "sweep.yaml") << "runs: []\n";
+  };
+  write_sweep(0, true);
+  write_sweep(1, false);
   const std::string script =
       std::string(ILPO_TEST_DATA_DIR) + "/../../scripts/coinrun_original_table.py";
-  const auto r = run_shell(test_python() + " " + script + " " + dir.str());
+  const std::string out = (dir.path / "out").string();
+  const auto r = run_shell(test_python() + " " + script + " " + out);
   INFO(r.output);
   // A run that is none of the table's rows (marginal + memory, no such case) is refused.
   CHECK(r.status == 2);
   CHECK_THAT(r.output, Catch::Contains("is none of the table's rows"));
-  for (const int seed : {0, 1}) {
-    const auto path = dir.path / "paper" / "2" / ("s" + std::to_string(seed)) / "curves.csv";
-    std::ifstream in(path);
-    std::stringstream kept;
-    for (std::string line; std::getline(in, line);)
-      if (line.find("outcome_memory-true") == std::string::npos) kept << line << "\n";
-    in.close();
-    std::ofstream(path) << kept.str();
-  }
+  write_sweep(0, false);
   // A sweep still running (its header written, no run finished) is left out, and said so.
-  const auto running = dir.path / "greedy" / "2" / "s0";
+  const auto running = dir.path / "out" / "rows" / "2973" / "s0";
   std::filesystem::create_directories(running);
   std::ofstream(running / "curves.csv") << "run,ilpo.act\n";
-  const auto ok = run_shell(test_python() + " " + script + " " + dir.str());
+  const auto ok = run_shell(test_python() + " " + script + " " + out);
   INFO(ok.output);
   REQUIRE(ok.status == 0);
-  CHECK_THAT(ok.output, Catch::Contains("greedy/2/s0/curves.csv: no finished run yet, left out"));
-  CHECK(ok.output.find("greedy evaluation") == std::string::npos);
-  CHECK_THAT(ok.output, Catch::Contains("CoinRun easy (level 2), the paper's evaluation"));
-  CHECK_THAT(ok.output, Catch::Contains("| ILPO, the paper's step 2 | 6.00 ± 2.83 | 2 | 0/2 |"));
-  CHECK_THAT(ok.output, Catch::Contains("| planner (the expert) | 10.00 ± 0.00 | 2 | 2/2 |"));
-  CHECK(ok.output.find("hard") == std::string::npos);  // no hard level in this directory
-  const auto empty = run_shell(test_python() + " " + script + " " + dir.str() + "/paper");
+  CHECK_THAT(ok.output, Catch::Contains("2973/s0/curves.csv: no finished run yet, left out"));
+  CHECK_THAT(ok.output, Catch::Contains("CoinRun easy (level 2)"));
+  CHECK(ok.output.find("hard (level") == std::string::npos);
+  CHECK_THAT(ok.output, Catch::Contains("| ILPO, the paper's step 2 | 6.00 ± 2.83 | 0/2 | "
+                                        "5.00 ± 7.07 | 1/2 | 2 | 2.0 |"));
+  CHECK_THAT(ok.output, Catch::Contains("| planner (the expert) | 10.00 ± 0.00 | 2/2 | "
+                                        "10.00 ± 0.00 | 2/2 | 2 | 2.0 |"));
+  CHECK_THAT(ok.output, Catch::Contains("mean 0.750 against 0.700 for labels without information, "
+                                        "above it on 1 of 2 models"));
+  // keep: the finished sweep only (seed 1 has a failed run), then a table from the kept copy.
+  const std::string kept = (dir.path / "kept").string();
+  const auto k = run_shell(test_python() + " " + script + " --keep " + out + " " + kept);
+  INFO(k.output);
+  REQUIRE(k.status == 0);
+  CHECK_THAT(k.output, Catch::Contains("s1: not finished, not kept"));
+  CHECK(std::filesystem::exists(dir.path / "kept" / "rows" / "2" / "s0" / "seconds.csv"));
+  CHECK_FALSE(std::filesystem::exists(dir.path / "kept" / "rows" / "2" / "s1"));
+  const auto from_kept = run_shell(test_python() + " " + script + " " + kept);
+  CHECK_THAT(from_kept.output, Catch::Contains("| planner (the expert) | 10.00 ± 0.00 | 1/1 | "
+                                               "10.00 ± 0.00 | 1/1 | 1 | 2.0 |"));
+  // A different curves.csv is never replaced.
+  write_sweep(0, false);
+  std::ofstream(dir.path / "out" / "rows" / "2" / "s0" / "curves.csv", std::ios::app)
+      << "CoinRun__random__s0,,,,,CoinRun,random,0,20,1,0,10,,,1\n";
+  const auto again = run_shell(test_python() + " " + script + " --keep " + out + " " + kept);
+  CHECK(again.status == 2);
+  CHECK_THAT(again.output, Catch::Contains("differs from"));
+  const auto empty = run_shell(test_python() + " " + script + " " + out + "/rows");
   CHECK(empty.status == 2);
 }

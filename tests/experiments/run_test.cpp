@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "cli_support.h"
+#include "experiments/runner/learning_curve.h"
 
 namespace {
 std::vector<std::string> read_lines(const std::string& path) {
@@ -189,4 +190,38 @@ TEST_CASE("an env without the named expert gets no score and no expert claim", "
   const auto summary = read_lines(dir.str() + "/summary.csv");
   REQUIRE(summary.size() == 2);
   CHECK(summary[1].find(",-1,nan,") != std::string::npos);  // interactions_to_expert, expert_return
+}
+
+TEST_CASE("schedule.greedy_eval_episodes adds the greedy protocol beside the run's own",
+          "[run][cli]") {
+  TempDir dir("greedy_eval");
+  // The expert under the authors' protocol (random actions, a 100-step cap) scores below the
+  // cap; the same evaluations' greedy copies play the env's whole 500 steps.
+  const std::string run =
+      "run --set method=expert --set schedule.interactions=0 --set schedule.eval_episodes=4 "
+      "--set schedule.eval_epsilon=0.5 --set schedule.eval_max_steps=100 --out ";
+  const auto with = run_ilpo(run + dir.str() + "/with --set schedule.greedy_eval_episodes=3");
+  const auto without = run_ilpo(run + dir.str() + "/without");
+  INFO(with.output << without.output);
+  REQUIRE(with.status == 0);
+  REQUIRE(without.status == 0);
+  const auto curve = read_lines(dir.str() + "/with/curves.csv");
+  REQUIRE(curve.size() == 2);
+  const auto header = ilpo::runner::split_csv_fields(curve[0]);
+  const auto fields = ilpo::runner::split_csv_fields(curve[1]);
+  const auto column = [&](const std::string& name) {
+    const auto at = std::find(header.begin(), header.end(), name);
+    REQUIRE(at != header.end());
+    return std::stod(fields[static_cast<size_t>(at - header.begin())]);
+  };
+  CHECK(column("return_mean") <= 100.0);
+  CHECK(column("greedy_return_mean") == 500.0);
+  CHECK(column("greedy_return_std") == 0.0);
+  // The run's own protocol is the same with or without the second one.
+  const auto plain_curve = read_lines(dir.str() + "/without/curves.csv");
+  REQUIRE(plain_curve.size() == 2);
+  const auto plain = ilpo::runner::split_csv_fields(plain_curve[1]);
+  CHECK(plain[4] == fields[4]);  // return_mean
+  CHECK(plain[5] == fields[5]);  // return_std
+  CHECK_THAT(plain_curve[0], !Catch::Contains("greedy_return_mean"));
 }
