@@ -72,6 +72,13 @@ if(TARGET _ilpo AND TARGET ilpo)
   set_tests_properties(python_bridge python_gymnasium_check_env PROPERTIES
                        ENVIRONMENT "${_ilpo_pythonpath}" TIMEOUT 300 LABELS python)
   set_tests_properties(python_bridge python_gymnasium_check_env PROPERTIES SKIP_RETURN_CODE 77)
+  # scripts/action_identifiability.py on a dataset `ilpo collect` records.
+  add_test(NAME python_action_identifiability
+           COMMAND ${ILPO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/action_identifiability_test.py
+                   $<TARGET_FILE:ilpo>)
+  set_tests_properties(python_action_identifiability PROPERTIES
+                       ENVIRONMENT "${_ilpo_pythonpath}" TIMEOUT 300 LABELS python
+                       SKIP_RETURN_CODE 77)
 endif()
 
 # The install, as a researcher's own program uses it (tests/install/custom_method_test.sh):

@@ -1,0 +1,78 @@
+"""scripts/action_identifiability.py on a real CoinRun dataset of the 2018 game's rules.
+
+Usage: action_identifiability_test.py ILPO_BINARY [unittest arguments]
+Run by CTest (tests/CMakeLists.txt) with PYTHONPATH naming build/python; exits 77 (skipped)
+where Python lacks numpy or h5py. `ilpo collect` records 300 planner steps on the easy level of
+configs/paper/coinrun_original_cpu.yaml; the script replays them and measures what one step's
+frames tell about the action.
+"""
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import unittest
+
+try:
+    import h5py  # noqa: F401  (the script reads the dataset with it)
+    import numpy  # noqa: F401
+except ImportError as e:
+    print("SKIPPED: %s lacks %s (Debian: python3-numpy python3-h5py)" % (sys.executable, e.name))
+    sys.exit(77)
+
+ILPO = sys.argv.pop(1) if len(sys.argv) > 1 else "build/ilpo"
+SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts",
+                      "action_identifiability.py")
+PARAMS = ["rules=coinrun2018", "action_set=original", "resolution=64", "num_levels=1"]
+
+
+def run(args):
+    return subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+
+
+def script(dataset, level):
+    args = [sys.executable, SCRIPT, dataset, "--env", "CoinRun"]
+    for p in PARAMS + ["start_level=%d" % level]:
+        args += ["--env-param", p]
+    return run(args)
+
+
+class ActionIdentifiability(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.dataset = os.path.join(cls.tmp.name, "easy")
+        r = run([ILPO, "collect", "--env", "CoinRun", "--env-param", ",".join(PARAMS + ["start_level=2"]),
+                 "--expert", "planner", "--steps", "300", "--clean-episodes", "0",
+                 "--random-episodes", "0", "--out", cls.dataset])
+        if r.returncode != 0:
+            raise AssertionError("ilpo collect failed:\n" + r.stdout)
+
+    def test_the_jump_charge_is_invisible_for_one_step(self):
+        r = script(self.dataset, 2)
+        self.assertEqual(r.returncode, 0, r.stdout)
+        values = dict(re.findall(r"(unique|ceiling|chance) ([0-9.]+)", r.stdout))
+        unique, ceiling, chance = (float(values[k]) for k in ("unique", "ceiling", "chance"))
+        self.assertLessEqual(unique, ceiling)
+        self.assertGreaterEqual(ceiling, chance)  # the guesser may always guess the commonest
+        self.assertLess(ceiling, 1.0)
+        # The 2018 game charges a jump while jump is held and fires it later: holding jump (3)
+        # and pressing down (6) give the same next frame in every state of an episode.
+        shares = dict(re.findall(r"(\d=\d) ([0-9.]+)", r.stdout))
+        self.assertIn("3=6", shares)
+        self.assertGreaterEqual(float(shares["3=6"]), 0.9)
+
+    def test_a_dataset_of_another_level_is_refused(self):
+        r = script(self.dataset, 2973)
+        self.assertEqual(r.returncode, 2, r.stdout)
+        self.assertIn("the replayed frame differs from the recorded one", r.stdout)
+        self.assertEqual(len(r.stdout.strip().splitlines()), 1, r.stdout)
+
+    def test_a_missing_dataset_is_refused(self):
+        r = script(os.path.join(self.tmp.name, "none"), 2)
+        self.assertEqual(r.returncode, 2, r.stdout)
+        self.assertIn("no data/main_data.hdf5", r.stdout)
+
+
+if __name__ == "__main__":
+    unittest.main()
