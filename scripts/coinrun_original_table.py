@@ -6,7 +6,7 @@ evaluation's mean over its episodes) and how many runs reached the coin in every
 evaluation (a final return of 10). Then the runs' count, their mean minutes and, for ILPO, step
 1's label agreement against the chance level.
 
-usage: scripts/coinrun_original_table.py OUT [OUT ...]
+usage: scripts/coinrun_original_table.py OUT [OUT ...] [--plot FIG.png]
        scripts/coinrun_original_table.py --keep OUT DEST
 
 OUT/rows/LEVEL/s<S>/curves.csv are the per-(level, step-2 seed) sweeps of
@@ -14,6 +14,10 @@ configs/paper/coinrun_original_cpu.yaml; each run's curve holds both protocols (
 paper's; greedy_return_mean: schedule.greedy_eval_episodes). A sweep's minutes come from its
 runs' completion records (runs/*/sweep_run.json), or from the seconds.csv that --keep writes.
 The standard deviation is the sample one (n - 1); with one run it is 0.
+
+--plot also draws the figure: one panel per level and protocol, each row's mean return over its
+runs against the interactions (the planner and random actions as horizontal lines), written to
+a temporary name and renamed.
 
 --keep copies each finished sweep below OUT/rows (every run's record says ok) to
 DEST/rows/LEVEL/s<S>: its curves.csv and a seconds.csv of run, seconds. It refuses to replace a
@@ -29,6 +33,7 @@ import sys
 import tempfile
 
 from curves_csv import BadInput, read_rows
+from requires import require
 
 PROTOCOLS = (("return_mean", "paper's evaluation"), ("greedy_return_mean", "greedy"))
 PROTOCOL_TEXT = ("the paper's evaluation: 10 episodes of at most 200 steps, 10% random actions; "
@@ -75,15 +80,15 @@ def number(path, row, column):
                        "expected the curves of configs/paper/coinrun_original_cpu.yaml's sweep")
 
 
-def final_rows(path):
-    """{run id: its last curve row} of one sweep's merged curves.csv."""
+def run_curves(path):
+    """{run id: its curve rows in order of interactions} of one sweep's merged curves.csv."""
     _, rows = read_rows(path)
-    last = {}
+    curves = {}
     for row in rows:
-        run = row.get("run") or f"{row['method']}__s{row['seed']}"
-        if run not in last or row["interactions"] >= last[run]["interactions"]:
-            last[run] = row
-    return last
+        curves.setdefault(row.get("run") or f"{row['method']}__s{row['seed']}", []).append(row)
+    for rows_of_run in curves.values():
+        rows_of_run.sort(key=lambda r: r["interactions"])
+    return curves
 
 
 def run_records(sweep):
@@ -137,7 +142,8 @@ def cell(values):
     return f"{mean:.2f} ± {std:.2f} | {coin}/{len(values)}"
 
 
-def table(outs):
+def table(outs, figure):
+    """Prints the tables; fills figure[(level, row name)] with (path, curve) per run."""
     for out in outs:
         if not os.path.isdir(out):
             raise BadInput(f"{out}: not a directory")
@@ -152,11 +158,13 @@ def table(outs):
                       file=sys.stderr)
                 continue
             seconds = run_seconds(sweep)
-            for run, row in final_rows(path).items():
+            for run, curve in run_curves(path).items():
+                row = curve[-1]
                 name = row_name(row)
                 if name is None:
                     raise BadInput(f"{path}: run {run} is none of the table's rows")
                 results.setdefault(name, []).append((path, row, seconds.get(run)))
+                figure.setdefault((level, name), []).append((path, curve))
                 if name == ROWS[0][2] and row.get("step1_val_label_agreement"):
                     agreement.append((number(path, row, "step1_val_label_agreement"),
                                       number(path, row, "step1_val_label_chance")))
@@ -186,6 +194,58 @@ def table(outs):
     if not printed:
         raise BadInput(f"{', '.join(outs)}: no rows/LEVEL/s*/curves.csv below it "
                        "(written by scripts/coinrun_original_tables.sh run)")
+
+
+def plot(figure, out):
+    require("matplotlib")
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    levels = [(level, text) for level, text in LEVELS if any(k[0] == level for k in figure)]
+    fig, axes = plt.subplots(len(levels), len(PROTOCOLS), figsize=(12, 4.2 * len(levels)),
+                             squeeze=False)
+    flat = {"planner (the expert)": ("black", "--"), "random actions": ("grey", "-.")}
+    for i, (level, level_text) in enumerate(levels):
+        for j, (column, protocol_text) in enumerate(PROTOCOLS):
+            ax = axes[i][j]
+            for _, _, name in ROWS:
+                runs = figure.get((level, name))
+                if not runs:
+                    continue
+                points = {}
+                for path, curve in runs:
+                    for row in curve:
+                        points.setdefault(row["interactions"], []).append(
+                            number(path, row, column))
+                xs = sorted(points)
+                means = [sum(points[x]) / len(points[x]) for x in xs]
+                label = f"{name} (n={len(runs)})"
+                if name in flat:
+                    color, style = flat[name]
+                    ax.axhline(sum(means) / len(means), color=color, linestyle=style, label=label)
+                else:
+                    ax.plot(xs, means, label=label)
+            ax.set_title(f"CoinRun {level_text}, {protocol_text}")
+            ax.set_xlabel("environment interactions (step 2)")
+            ax.set_ylabel("return, mean over runs")
+            ax.set_ylim(-0.5, 10.5)
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=6, loc="best")
+    fig.suptitle("The 2018 game's rules, configs/paper/coinrun_original_cpu.yaml")
+    fig.tight_layout()
+    directory = os.path.dirname(os.path.abspath(out))
+    if not os.path.isdir(directory):
+        raise BadInput(f"--plot {out}: directory {directory} does not exist")
+    fd, temporary = tempfile.mkstemp(dir=directory, prefix=f".{os.path.basename(out)}.",
+                                     suffix=".png")
+    os.close(fd)
+    try:
+        fig.savefig(temporary, dpi=100)
+        os.replace(temporary, out)
+    finally:
+        if os.path.exists(temporary):
+            os.remove(temporary)
+    plt.close(fig)
 
 
 def keep(out, dest):
@@ -232,9 +292,19 @@ def main():
         if len(args) != 3:
             sys.exit(__doc__)
         return keep(args[1], args[2])
+    png = None
+    if "--plot" in args:
+        at = args.index("--plot")
+        if at + 1 >= len(args):
+            sys.exit(__doc__)
+        png = args[at + 1]
+        del args[at:at + 2]
     if not args or any(a.startswith("-") for a in args):
         sys.exit(__doc__)
-    table(args)
+    figure = {}
+    table(args, figure)
+    if png:
+        plot(figure, png)
 
 
 if __name__ == "__main__":

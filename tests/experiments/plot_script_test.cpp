@@ -125,7 +125,11 @@ TEST_CASE("coinrun_original_table.py: both protocols' final returns per level an
   CHECK_THAT(k.output, Catch::Contains("s1: not finished, not kept"));
   CHECK(std::filesystem::exists(dir.path / "kept" / "rows" / "2" / "s0" / "seconds.csv"));
   CHECK_FALSE(std::filesystem::exists(dir.path / "kept" / "rows" / "2" / "s1"));
-  const auto from_kept = run_shell(test_python() + " " + script + " " + kept);
+  const auto png = dir.path / "kept" / "coinrun.png";
+  const auto from_kept =
+      run_shell(test_python() + " " + script + " " + kept + " --plot " + png.string());
+  CHECK(from_kept.status == 0);
+  CHECK(std::filesystem::file_size(png) > 10000);  // a rendered figure, not an empty file
   CHECK_THAT(from_kept.output, Catch::Contains("| planner (the expert) | 10.00 ± 0.00 | 1/1 | "
                                                "10.00 ± 0.00 | 1/1 | 1 | 2.0 |"));
   // A different curves.csv is never replaced.
