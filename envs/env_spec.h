@@ -31,6 +31,10 @@ struct EnvSpec {
   int num_actions = 0;  ///< actions are 0 .. num_actions-1
   int max_episode_steps = 0;
   std::optional<double> reward_threshold;  ///< the return at which the task counts as solved
+  /// Raised whenever the env's observations change for the same parameters (a renderer fix), so
+  /// that the runner's demonstration cache, which keys on it above 0, regenerates its datasets
+  /// instead of reusing ones recorded with the old observations.
+  int observation_revision = 0;
 };
 
 /// One line, e.g. "CartPole-v1 obs float32[4] actions 2 max_steps 500 solved_at 475".

@@ -19,6 +19,8 @@ EnvSpec coinrun_spec(const CoinRunOptions& o) {
   spec.observation_space.shape = {o.resolution, o.resolution, 3};
   spec.num_actions = o.action_set == ActionSet::Procgen ? 15 : 7;
   spec.max_episode_steps = o.max_episode_steps;
+  // coinrun2018 revision 1: the agent's five poses (coinrun_render.h); before, one sprite.
+  spec.observation_revision = o.rules == Rules::CoinRun2018 ? 1 : 0;
   return spec;
 }
 

@@ -160,6 +160,13 @@ Renderer::Renderer(const Level& level, int resolution)
   disc(m, centre_x(level.coin.x), centre_y(level.coin.y), 0.28f * unit_, p.coin);
 }
 
+Pose2018 pose_2018(const State& s) {
+  if (s.vy != 0) return Pose2018::Jump;
+  if (s.spring != 0) return Pose2018::Duck;
+  if (s.vx == 0) return Pose2018::Stand;
+  return s.time / 5 % 2 == 0 ? Pose2018::Walk1 : Pose2018::Walk2;
+}
+
 void Renderer::render(const Level& level, const State& s, bool paint_velocity, uint8_t* rgb) const {
   const int res = resolution_;
   const bool rules2018 = rules_ == Rules::CoinRun2018;
@@ -221,17 +228,41 @@ void Renderer::render(const Level& level, const State& s, bool paint_velocity, u
 
   if (rules2018) {
     // The body is the collision box [x, x + 1] x [y, y + 1]; the head sits on it, inside the
-    // tile above, where the upper half of the 2018 game's 1 x 2 sprite is.
+    // tile above, where the upper half of the 2018 game's 1 x 2 sprite is. Each pose changes
+    // the outline by at least a pixel at 64 x 64 (5 pixels a tile).
     const int line = std::max(1, static_cast<int>(std::lround(unit_ / 10)));
     const auto outlined = [&](float x0, float y0, float x1, float y1) {
       fill_rect(out, ix(x0), iy(y1), ix(x1), iy(y0), palette_.agent_eye);
       fill_rect(out, ix(x0) + line, iy(y1) + line, ix(x1) - line, iy(y0) - line, palette_.agent);
     };
-    outlined(s.x, s.y, s.x + 1, s.y + 1);
-    outlined(s.x + 0.2f, s.y + 1, s.x + 0.8f, s.y + 1.6f);
+    // A dark mark at least one pixel wide and tall: legs, or the gap between them.
+    const auto mark = [&](float x0, float y0, float x1, float y1) {
+      fill_rect(out, ix(x0), iy(y1), std::max(ix(x0) + 1, ix(x1)), std::max(iy(y1) + 1, iy(y0)),
+                palette_.agent_eye);
+    };
+    const Pose2018 pose = pose_2018(s);
+    const float body_top = pose == Pose2018::Duck ? 0.6f : 1.0f;  // crouched: the head sinks
+    outlined(s.x, s.y, s.x + 1, s.y + body_top);
+    outlined(s.x + 0.2f, s.y + body_top, s.x + 0.8f, s.y + body_top + 0.6f);
     const float eye_x0 = s.facing_right ? s.x + 0.5f : s.x + 0.3f;
-    fill_rect(out, ix(eye_x0), iy(s.y + 1.45f), std::max(ix(eye_x0) + 1, ix(eye_x0 + 0.2f)),
-              std::max(iy(s.y + 1.45f) + 1, iy(s.y + 1.25f)), palette_.agent_eye);
+    const float eye_y = s.y + body_top + 0.45f;
+    fill_rect(out, ix(eye_x0), iy(eye_y), std::max(ix(eye_x0) + 1, ix(eye_x0 + 0.2f)),
+              std::max(iy(eye_y) + 1, iy(eye_y - 0.2f)), palette_.agent_eye);
+    switch (pose) {
+      case Pose2018::Walk1:  // a stride: the gap between the legs on one side, then the other
+        mark(s.x + 0.2f, s.y, s.x + 0.4f, s.y + 0.4f);
+        break;
+      case Pose2018::Walk2:
+        mark(s.x + 0.6f, s.y, s.x + 0.8f, s.y + 0.4f);
+        break;
+      case Pose2018::Jump:  // arms up, beside the head
+        outlined(s.x - 0.2f, s.y + 0.8f, s.x + 0.2f, s.y + 1.4f);
+        outlined(s.x + 0.8f, s.y + 0.8f, s.x + 1.2f, s.y + 1.4f);
+        break;
+      case Pose2018::Stand:
+      case Pose2018::Duck:
+        break;
+    }
   } else {
     // The agent: its collision box, outlined, with an eye on the side it faces.
     const int ax0 = ix(s.x - kAgentRx), ay0 = iy(s.y + kAgentRy);

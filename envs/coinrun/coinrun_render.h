@@ -13,7 +13,10 @@
 /// unit box at pixel (W/2 - 1, H/2 + 1) (Qt's QRect::center of the frame, and the row flip), the
 /// agent a unit box with its head in the tile above (the 2018 sprite is 1 x 2 tiles standing on
 /// the box's bottom), walkers and saws unit boxes at their corners, and the coin gone once taken.
-/// The art stays the project's own flat colours.
+/// The art stays the project's own flat colours, but the agent takes the 2018 game's five poses
+/// (its Agent::picture): in the air, crouched while a jump charges or down is held, standing, and
+/// two walking strides that alternate every 5 steps. The crouch is the only visible sign of a
+/// charging jump, so without it "hold jump" and "do nothing" give the same next frame.
 
 #include <cstdint>
 #include <vector>
@@ -41,6 +44,14 @@ struct Palette {
 };
 
 Palette palette_for(const LevelTheme& theme);
+
+/// The 2018 game's agent sprites, chosen from the state after a step as its Agent::picture does
+/// (ladders, which the "standard" game has none of, aside).
+enum class Pose2018 : uint8_t { Stand, Walk1, Walk2, Jump, Duck };
+
+/// In the air (vy != 0) -> Jump; else a spring charged or down held (spring != 0) -> Duck; else
+/// at rest (vx == 0) -> Stand; else Walk1 for steps 0-4, 10-14, ... and Walk2 between.
+Pose2018 pose_2018(const State& state);
 
 class Renderer {
  public:

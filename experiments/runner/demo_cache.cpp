@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include "base/input_error.h"
+#include "envs/registry.h"
 #include "experiments/runner/interrupt.h"
 #include "experiments/runner/run_record.h"
 #include "ilpo/data/collect.h"
@@ -58,6 +59,9 @@ std::string demo_cache_name(const config::EnvConfig& env, const config::DemoConf
   for (const auto& [key, value] : env.params) name += "-" + key + "=" + value;
   name += "-" + demos.expert + "-steps" + std::to_string(demos.steps) + "-noise" +
           format_number(demos.noise) + "-seed" + std::to_string(demos.seed);
+  // Datasets recorded before the env's observations last changed are not reused.
+  const int revision = envs::make_env(env.name, env.params)->spec().observation_revision;
+  if (revision > 0) name += "-obs" + std::to_string(revision);
   for (char& c : name)
     if (c == '/' || c == ' ') c = '_';
   return name;

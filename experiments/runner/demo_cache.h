@@ -12,7 +12,8 @@
 namespace ilpo::runner {
 
 /// The directory name a generated dataset is cached under, e.g.
-/// "CartPole-v1-scripted-steps50000-noise0.25-seed0".
+/// "CartPole-v1-scripted-steps50000-noise0.25-seed0", with "-obsN" after it when the env's
+/// observation_revision N is above 0.
 std::string demo_cache_name(const config::EnvConfig& env, const config::DemoConfig& demos);
 
 /// Returns the dataset directory, generating it first when needed.

@@ -584,3 +584,54 @@ TEST_CASE("coinrun2018 on one level plays the same episode from every reset seed
     }
   }
 }
+
+TEST_CASE("coinrun2018 frames show the 2018 game's five agent poses",
+          "[envs][coinrun][coinrun2018][render]") {
+  Level level = empty_2018(13);
+  State s = at(level, 10.1f, 1);
+  CHECK(pose_2018(s) == Pose2018::Stand);
+  s.vx = 0.2f;
+  s.time = 4;
+  CHECK(pose_2018(s) == Pose2018::Walk1);
+  s.time = 5;
+  CHECK(pose_2018(s) == Pose2018::Walk2);
+  s.time = 10;
+  CHECK(pose_2018(s) == Pose2018::Walk1);
+  s.spring = -0.01f;  // down held on support
+  CHECK(pose_2018(s) == Pose2018::Duck);
+  s.vy = 0.3f;  // in the air the jump pose wins
+  CHECK(pose_2018(s) == Pose2018::Jump);
+
+  // At one position every pose is its own frame at 64 x 64.
+  const Renderer renderer(level, 64);
+  std::vector<std::vector<uint8_t>> frames;
+  for (const auto& [vx, vy, spring, time] : std::vector<std::array<float, 4>>{
+           {0, 0, 0, 0}, {0.2f, 0, 0, 0}, {0.2f, 0, 0, 5}, {0, 0.3f, 0, 0}, {0, 0, 0.375f, 0}}) {
+    State p = at(level, 10.1f, 1);
+    p.vx = vx, p.vy = vy, p.spring = spring, p.time = static_cast<int32_t>(time);
+    frames.emplace_back(64 * 64 * 3);
+    renderer.render(level, p, false, frames.back().data());
+  }
+  for (size_t i = 0; i < frames.size(); ++i)
+    for (size_t j = i + 1; j < frames.size(); ++j) {
+      INFO("poses " << i << " and " << j);
+      CHECK(frames[i] != frames[j]);
+    }
+
+  // In the env: holding jump crouches the agent, so its next frame is not doing nothing's.
+  using ilpo::envs::make_env;
+  auto env = make_env("CoinRun", {{"rules", "coinrun2018"},
+                                  {"action_set", "original"},
+                                  {"resolution", "64"},
+                                  {"num_levels", "1"},
+                                  {"start_level", "2"}});
+  const auto next_frame = [&](int action) {
+    env->reset(0);
+    ilpo::envs::StepResult r;
+    env->step(action, r);
+    return r.observation.pixels;
+  };
+  CHECK(next_frame(3) != next_frame(0));  // jump charges: crouched
+  CHECK(next_frame(3) == next_frame(6));  // down on the ground: crouched too
+  CHECK(next_frame(1) != next_frame(0));
+}

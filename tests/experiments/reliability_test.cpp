@@ -20,6 +20,7 @@
 #include "base/input_error.h"
 #include "child_process.h"
 #include "cli_support.h"
+#include "experiments/runner/demo_cache.h"
 #include "experiments/runner/learning_curve.h"
 #include "experiments/runner/run_record.h"
 
@@ -648,4 +649,20 @@ TEST_CASE("command-line numbers and link loops are refused with one line and exi
     CHECK_THAT(r.output, Catch::Contains(c.expect));
   }
   CHECK_FALSE(fs::exists(tmp.str() + "/out"));
+}
+
+TEST_CASE("the demonstration cache keys on the env's observation revision", "[run][reliability]") {
+  ilpo::config::DemoConfig demos;
+  demos.expert = "planner";
+  demos.steps = 600;
+  demos.noise = 0.25;
+  ilpo::config::EnvConfig env;
+  env.name = "CoinRun";
+  env.params = {{"rules", "coinrun2018"}, {"action_set", "original"}};
+  // coinrun2018 frames changed (the agent's poses): datasets recorded before are not reused.
+  CHECK(ilpo::runner::demo_cache_name(env, demos) ==
+        "CoinRun-action_set=original-rules=coinrun2018-planner-steps600-noise0.25-seed0-obs1");
+  env.params = {{"rules", "procgen"}};
+  CHECK(ilpo::runner::demo_cache_name(env, demos) ==
+        "CoinRun-rules=procgen-planner-steps600-noise0.25-seed0");
 }

@@ -56,11 +56,14 @@ class ActionIdentifiability(unittest.TestCase):
         self.assertLessEqual(unique, ceiling)
         self.assertGreaterEqual(ceiling, chance)  # the guesser may always guess the commonest
         self.assertLess(ceiling, 1.0)
-        # The 2018 game charges a jump while jump is held and fires it later: holding jump (3)
-        # and pressing down (6) give the same next frame in every state of an episode.
+        # The 2018 game charges a jump while jump is held and fires it later, drawing the agent
+        # crouched meanwhile, as it does while down is held: holding jump (3) and pressing down
+        # (6) give the same next frame in nearly every state, but holding jump and doing
+        # nothing (0) differ wherever the agent stands on something (in the air neither acts).
+        # Without the crouch 0 = 3 held in 94% of these states.
         shares = dict(re.findall(r"(\d=\d) ([0-9.]+)", r.stdout))
-        self.assertIn("3=6", shares)
         self.assertGreaterEqual(float(shares["3=6"]), 0.9)
+        self.assertLessEqual(float(shares.get("0=3", 0.0)), 0.8)
 
     def test_a_dataset_of_another_level_is_refused(self):
         r = script(self.dataset, 2973)
