@@ -248,6 +248,27 @@ def plot(figure, out):
     plt.close(fig)
 
 
+def listed_runs(sweep):
+    """How many runs the sweep's sweep.yaml lists: its cases (or 1) times its seeds; 0 without
+    one (a sweep that has not started)."""
+    path = os.path.join(sweep, "sweep.yaml")
+    if not os.path.isfile(path):
+        return 0
+    yaml = require("yaml")
+    try:
+        with open(path) as f:
+            block = (yaml.safe_load(f) or {}).get("sweep") or {}
+    except (OSError, yaml.YAMLError) as e:
+        raise BadInput(f"{path}: not a readable sweep.yaml ({e})")
+    seeds = block.get("seeds", 1)
+    grid = block.get("grid") or {}
+    count = (len(seeds) if isinstance(seeds, list) else int(seeds)) * max(
+        1, len(block.get("cases") or []))
+    for values in grid.values():
+        count *= len(values)
+    return count
+
+
 def keep(out, dest):
     if not os.path.isdir(out):
         raise BadInput(f"{out}: not a directory")
@@ -255,9 +276,7 @@ def keep(out, dest):
     for level, _ in LEVELS:
         for sweep in sweeps([out], level):
             records = run_records(sweep)
-            listed = os.path.join(sweep, "sweep.yaml")
-            runs = len(glob.glob(os.path.join(sweep, "runs", "*")))
-            if not records or not os.path.isfile(listed) or len(records) < runs or any(
+            if len(records) < listed_runs(sweep) or any(
                     r.get("status") != "ok" for r in records.values()):
                 print(f"coinrun_original_table.py: {sweep}: not finished, not kept",
                       file=sys.stderr)

@@ -88,7 +88,9 @@ TEST_CASE("coinrun_original_table.py: both protocols' final returns per level an
           << "{\"status\": \"" << (seed == 1 && run == paper ? "failed" : "ok")
           << "\", \"seconds\": 120}";
     }
-    std::ofstream(sweep / "sweep.yaml") << "runs: []\n";
+    std::ofstream(sweep / "sweep.yaml")
+        << "sweep:\n  seeds: [" << s << "]\n  cases:\n    - {method: ilpo}\n"
+        << "    - {method: expert}\n";
   };
   write_sweep(0, true);
   write_sweep(1, false);
@@ -117,12 +119,17 @@ TEST_CASE("coinrun_original_table.py: both protocols' final returns per level an
                                         "10.00 ± 0.00 | 2/2 | 2 | 2.0 |"));
   CHECK_THAT(ok.output, Catch::Contains("mean 0.750 against 0.700 for labels without information, "
                                         "above it on 1 of 2 models"));
-  // keep: the finished sweep only (seed 1 has a failed run), then a table from the kept copy.
+  // keep: the finished sweep only (seed 1 has a failed run; seed 2 lists a run not yet
+  // started), then a table from the kept copy.
+  write_sweep(2, false);
+  std::ofstream(dir.path / "out" / "rows" / "2" / "s2" / "sweep.yaml", std::ios::app)
+      << "    - {method: random}\n";
   const std::string kept = (dir.path / "kept").string();
   const auto k = run_shell(test_python() + " " + script + " --keep " + out + " " + kept);
   INFO(k.output);
   REQUIRE(k.status == 0);
   CHECK_THAT(k.output, Catch::Contains("s1: not finished, not kept"));
+  CHECK_THAT(k.output, Catch::Contains("s2: not finished, not kept"));
   CHECK(std::filesystem::exists(dir.path / "kept" / "rows" / "2" / "s0" / "seconds.csv"));
   CHECK_FALSE(std::filesystem::exists(dir.path / "kept" / "rows" / "2" / "s1"));
   const auto png = dir.path / "kept" / "coinrun.png";
