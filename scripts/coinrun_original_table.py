@@ -294,11 +294,15 @@ def keep(out, dest):
             os.makedirs(target, exist_ok=True)
             seconds = "run,seconds\n" + "".join(
                 f"{run},{float(r.get('seconds', 0.0)):.1f}\n" for run, r in sorted(records.items()))
-            # Written, then renamed: a stopped copy leaves no half a file.
+            # Written, then renamed: a stopped copy leaves no half a file. mkstemp makes its
+            # file private; the copies get the permissions the umask gives a new file.
+            umask = os.umask(0)
+            os.umask(umask)
             for name, data in (("seconds.csv", seconds.encode()), ("curves.csv", curves)):
                 fd, tmp = tempfile.mkstemp(dir=target, prefix=f".{name}.")
                 with os.fdopen(fd, "wb") as f:
                     f.write(data)
+                os.chmod(tmp, 0o666 & ~umask)
                 os.replace(tmp, os.path.join(target, name))
             print(f"kept {sweep} in {target}")
             kept += 1
