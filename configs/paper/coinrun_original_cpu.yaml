@@ -81,6 +81,9 @@ schedule: {greedy_eval_episodes: 1}  # the greedy protocol beside the paper's (a
 sweep:
   seeds: 10
   cases:
+    # BCO first: its run is the longest (7-13 minutes against 3-5 for an ILPO row), so with
+    # --jobs 2 the ILPO rows run beside it instead of leaving a core idle at the end.
+    - {method: bco}                                # BCO, the same demonstrations and budget
     - {method: ilpo, ilpo.act: argmax_latent}      # the paper's step 2
     - {method: ilpo, ilpo.act: marginal}           # + acting by the mixture over latents
     - {method: ilpo, ilpo.outcome_memory: true}    # + the outcome memory
@@ -88,6 +91,5 @@ sweep:
     - {method: ilpo, schedule.train_episode_steps: 50}                      # + 50-step episodes
     - {method: ilpo, ilpo.act: marginal, ilpo.outcome_memory: true, ilpo.reset_on_misfit: true,
        schedule.train_episode_steps: 50}           # all four
-    - {method: bco}                                # BCO, the same demonstrations and budget
     - {method: expert}                             # the planner
     - {method: random, schedule.greedy_eval_episodes: 10}  # uniformly random actions
