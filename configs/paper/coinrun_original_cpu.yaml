@@ -21,44 +21,29 @@
 # seed"), so ten greedy episodes of a deterministic policy are ten copies of one. Random actions
 # are not deterministic: their row plays 10.
 #
-# The table, each step-1 model trained once and loaded by every ILPO row and both protocols:
-#   scripts/coinrun_original_tables.sh run OUT --models 10 --jobs 2 [--streams 2]
-#   scripts/coinrun_original_tables.sh table OUT
-# (step 1: configs/paper/coinrun_original_step1_cpu.yaml; then, per level, model K and step-2
-# seed S = K (and K + 10 with --streams 2, the held-out streams), this sweep with
-# --set seeds=[S] --set env.params.start_level=L --set ilpo.step1_checkpoint=MODEL_K).
+# The table, each step-1 model trained once and loaded by every ILPO row:
+#   scripts/coinrun_original_tables.sh run OUT --models 10 --jobs 2 [--first K] [--streams 2]
+#   scripts/coinrun_original_tables.sh keep OUT docs/results/coinrun_original
+#   scripts/coinrun_original_tables.sh table docs/results/coinrun_original
+# (for each model K: step 1 with configs/paper/coinrun_original_step1_cpu.yaml, seed K, both
+# levels; then per level this sweep with --set seeds=[S] --set env.params.start_level=L
+# --set ilpo.step1_checkpoint=MODEL_K, S = K (and K + 10 with --streams 2, held-out streams)).
 # `build/ilpo sweep configs/paper/coinrun_original_cpu.yaml --jobs 2` alone runs the easy level
-# with every ILPO row training its own step 1: the same results, 7 times the step-1 time.
+# with every ILPO row training its own step 1: the same results, 6 times the step-1 time.
 # At the paper's sizes (configs/coinrun_original.yaml; not measured, it needs a GPU): the same
 # sweep or tables with --set env.params.resolution=128 --set device=auto
 # --set ilpo.batch_size=100 --set ilpo.epochs=10 --set demos.generate.steps=37000.
 #
-# Cost, measured on 2026-12-18 on this project's 2-core machine while other work kept its load
-# at about 5 (so expect less on free cores): one shortened run,
-#   /usr/bin/time -v build/ilpo run configs/coinrun_original_cpu.yaml --set ilpo.epochs=1 \
-#     --set schedule.interactions=200
-# took 3m37s wall, 1.6 GB resident: step 1 169 s (one epoch of 7,192 transitions: 136 s), step 2
-# 0.15 s an interaction, an evaluation (10 episodes of at most 200 steps) 4.9 s, the 8,008
-# demonstration steps 1.8 s (generated once per level, then cached), the reference returns 0.2 s.
-# Extrapolated: a step-1 model (5 epochs) about 12 minutes; an ILPO row's step 2 about 7.5
-# (2,200 x 0.15 s + 23 evaluations x 4.9 s); under greedy evaluation an episode that never
-# reaches the coin runs the level's 1,000 steps, so up to 5 times the evaluation time, up to
-# about 15 minutes; BCO was not measured at these sizes (about 8 minutes at 1,000 interactions on
-# procgen's rules, README), so perhaps 15; the planner and random actions seconds. The table with
-# 10 models per level and one step-2 stream: step 1 20 x 12 min = 4 h, then per level and seed 7
-# ILPO rows x (7.5 + up to 15) + 2 x BCO 15 = up to 3.1 h, 20 of them up to 62 h: with --jobs 2
-# about 2 + 31 hours at most. --streams 2 (held-out step-2 streams) doubles the step-2 part.
-# Training each row's own step 1 instead would add 6 x 4 h.
-# The pipeline check (numbers not results: 2 models, 600 demonstration steps, 1 epoch, 20
-# interactions; 4 step-1 runs and 8 sweeps of 10 runs, --jobs 1, same machine):
-#   /usr/bin/time -v scripts/coinrun_original_tables.sh run /tmp/tiny --models 2 --jobs 1 \
-#     --set demos.generate.steps=600 --set ilpo.epochs=1 --set schedule.interactions=20 \
-#     --set bco.inverse_updates=20 --set bco.policy_updates=20
-#   scripts/coinrun_original_tables.sh table /tmp/tiny
-# took 21m47s wall (777 s user; scripts/test.sh ran beside it most of that time), 0.4 GB
-# resident: 4 step-1 runs of 21-28 s and 80 runs of 6-55 s, mostly process start, loading the
-# model and evaluating; the table printed every row for both levels and protocols.
-#
+# Cost, measured on 2026-12-23 on this project's 2-core machine with --jobs 2 (model 0, before
+# BCO's case was moved first; scripts/test.sh ran beside part of the hard level's sweep): a
+# step-1 model 359-361 s per level (both levels at once); the rows sweep 974 s on the easy level
+# and 1,412 s on the hard one, its runs: ILPO rows 169-267 s (easy) and 184-308 s (hard), of
+# which about 100 s step 2's 2,200 interactions and the rest the 23 evaluations under both
+# protocols; BCO 416 s and 786 s; the planner and random actions 0.1 s. So about 46 minutes a
+# model for both levels, and the table's 10 models about 7.5 hours. The times of every kept run
+# are in docs/results/coinrun_original/rows/L/sS/seconds.csv. Before both protocols came from
+# one run (schedule.greedy_eval_episodes) and the greedy protocol played one episode instead of
+# ten, a model cost about 2 x 25 minutes of sweeps more.
 # The levels, chosen by content with
 #   build/ilpo envs describe-level --env CoinRun --env-param rules=coinrun2018 --level N --plan
 # (the level seed is the 2018 game's: what it plays with num_levels N + 1 and no set_seed):
