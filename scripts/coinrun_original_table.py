@@ -196,6 +196,15 @@ def table(outs, figure):
                        "(written by scripts/coinrun_original_tables.sh run)")
 
 
+def rename_into_place(temporary, path):
+    """Renames a finished mkstemp file to `path` with the permissions the umask gives a new file
+    (mkstemp makes its files private)."""
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(temporary, 0o666 & ~umask)
+    os.replace(temporary, path)
+
+
 def plot(figure, out):
     require("matplotlib")
     import matplotlib
@@ -241,7 +250,7 @@ def plot(figure, out):
     os.close(fd)
     try:
         fig.savefig(temporary, dpi=100)
-        os.replace(temporary, out)
+        rename_into_place(temporary, out)
     finally:
         if os.path.exists(temporary):
             os.remove(temporary)
@@ -294,16 +303,12 @@ def keep(out, dest):
             os.makedirs(target, exist_ok=True)
             seconds = "run,seconds\n" + "".join(
                 f"{run},{float(r.get('seconds', 0.0)):.1f}\n" for run, r in sorted(records.items()))
-            # Written, then renamed: a stopped copy leaves no half a file. mkstemp makes its
-            # file private; the copies get the permissions the umask gives a new file.
-            umask = os.umask(0)
-            os.umask(umask)
+            # Written, then renamed: a stopped copy leaves no half a file.
             for name, data in (("seconds.csv", seconds.encode()), ("curves.csv", curves)):
                 fd, tmp = tempfile.mkstemp(dir=target, prefix=f".{name}.")
                 with os.fdopen(fd, "wb") as f:
                     f.write(data)
-                os.chmod(tmp, 0o666 & ~umask)
-                os.replace(tmp, os.path.join(target, name))
+                rename_into_place(tmp, os.path.join(target, name))
             print(f"kept {sweep} in {target}")
             kept += 1
     print(f"{kept} sweep(s) kept")

@@ -5,7 +5,7 @@
 #
 #   scripts/coinrun_original_tables.sh run OUT [--models N] [--first K] [--streams 1|2]
 #                                      [--jobs J] [--ilpo BINARY] [--set KEY=VALUE ...]
-#   scripts/coinrun_original_tables.sh table OUT [OUT ...]
+#   scripts/coinrun_original_tables.sh table OUT [OUT ...] [--plot FIG.png]
 #   scripts/coinrun_original_tables.sh keep OUT DEST
 #
 # run: for each model K = first..N-1: (1) its step 1 on both levels, seed K
@@ -21,19 +21,21 @@
 # tiny pipeline check: --set demos.generate.steps=600 --set ilpo.epochs=1
 # --set schedule.interactions=20).
 # table: prints scripts/coinrun_original_table.py OUT... (mean ± std of the final return per
-# level, protocol and row, over every finished sweep below the OUTs).
+# level, protocol and row, over every finished sweep below the OUTs; --plot also draws the
+# figure).
 # keep: copies each finished rows sweep's merged curves.csv from OUT to DEST/rows/L/sS (the
 # repository keeps its measured ones in docs/results/coinrun_original), refusing to overwrite a
 # different one.
 # Defaults: --models 10 --first 0 --streams 1 --jobs 2 --ilpo build/ilpo.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-usage() { sed -n '2,28p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,29p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 [ $# -ge 2 ] || usage
 mode=$1
+. scripts/python_env.sh  # ILPO_PYTHON: an interpreter with matplotlib and yaml
 case $mode in
-  table) shift; exec python3 scripts/coinrun_original_table.py "$@" ;;
-  keep) [ $# -eq 3 ] || usage; exec python3 scripts/coinrun_original_table.py --keep "$2" "$3" ;;
+  table) shift; exec "$ILPO_PYTHON" scripts/coinrun_original_table.py "$@" ;;
+  keep) [ $# -eq 3 ] || usage; exec "$ILPO_PYTHON" scripts/coinrun_original_table.py --keep "$2" "$3" ;;
   run) out=$2; shift 2 ;;
   *) usage ;;
 esac
@@ -75,4 +77,4 @@ for ((k = first; k < models; k++)); do
     done
   done
 done
-python3 scripts/coinrun_original_table.py "$out"
+"$ILPO_PYTHON" scripts/coinrun_original_table.py "$out"
