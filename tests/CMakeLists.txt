@@ -72,11 +72,12 @@ if(TARGET _ilpo AND TARGET ilpo)
   set_tests_properties(python_bridge python_gymnasium_check_env PROPERTIES
                        ENVIRONMENT "${_ilpo_pythonpath}" TIMEOUT 300 LABELS python)
   set_tests_properties(python_bridge python_gymnasium_check_env PROPERTIES SKIP_RETURN_CODE 77)
-  # scripts/action_identifiability.py on a dataset `ilpo collect` records.
-  add_test(NAME python_action_identifiability
-           COMMAND ${ILPO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/action_identifiability_test.py
+  # The CoinRun diagnostic scripts (scripts/action_identifiability.py on a dataset `ilpo collect`
+  # records, scripts/constant_policy_returns.py).
+  add_test(NAME python_coinrun_scripts
+           COMMAND ${ILPO_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/coinrun_scripts_test.py
                    $<TARGET_FILE:ilpo>)
-  set_tests_properties(python_action_identifiability PROPERTIES
+  set_tests_properties(python_coinrun_scripts PROPERTIES
                        ENVIRONMENT "${_ilpo_pythonpath}" TIMEOUT 300 LABELS python
                        SKIP_RETURN_CODE 77)
 endif()

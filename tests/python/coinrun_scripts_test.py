@@ -1,6 +1,7 @@
-"""scripts/action_identifiability.py on a real CoinRun dataset of the 2018 game's rules.
+"""The CoinRun diagnostic scripts on the 2018 game's rules: scripts/action_identifiability.py on
+a real dataset, and scripts/constant_policy_returns.py.
 
-Usage: action_identifiability_test.py ILPO_BINARY [unittest arguments]
+Usage: coinrun_scripts_test.py ILPO_BINARY [unittest arguments]
 Run by CTest (tests/CMakeLists.txt) with PYTHONPATH naming build/python; exits 77 (skipped)
 where Python lacks numpy or h5py. `ilpo collect` records 300 planner steps on the easy level of
 configs/paper/coinrun_original_cpu.yaml; the script replays them and measures what one step's
@@ -21,8 +22,8 @@ except ImportError as e:
     sys.exit(77)
 
 ILPO = sys.argv.pop(1) if len(sys.argv) > 1 else "build/ilpo"
-SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts",
-                      "action_identifiability.py")
+SCRIPTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts")
+SCRIPT = os.path.join(SCRIPTS, "action_identifiability.py")
 PARAMS = ["rules=coinrun2018", "action_set=original", "resolution=64", "num_levels=1"]
 
 
@@ -75,6 +76,33 @@ class ActionIdentifiability(unittest.TestCase):
         r = script(os.path.join(self.tmp.name, "none"), 2)
         self.assertEqual(r.returncode, 2, r.stdout)
         self.assertIn("no data/main_data.hdf5", r.stdout)
+
+
+class ConstantPolicyReturns(unittest.TestCase):
+    def returns(self, *extra):
+        args = [sys.executable, os.path.join(SCRIPTS, "constant_policy_returns.py"), "--env",
+                "CoinRun"]
+        for p in PARAMS + ["start_level=2"]:
+            args += ["--env-param", p]
+        r = run(args + list(extra))
+        self.assertEqual(r.returncode, 0, r.stdout)
+        return {int(a): float(v) for a, v in re.findall(r"action (\d): mean return ([0-9.]+)",
+                                                         r.stdout)}
+
+    def test_the_papers_evaluation_lets_always_right_reach_the_easy_coin(self):
+        # With 10% random actions a random release fires the jump that the one-tile step needs;
+        # without them "always right" stops at the step's wall.
+        paper = self.returns("--epsilon", "0.1", "--max-steps", "200")
+        self.assertEqual(len(paper), 7)
+        self.assertEqual(paper[1], 10.0)
+        self.assertEqual(paper[0], 0.0)
+        self.assertEqual(self.returns("--episodes", "1")[1], 0.0)
+
+    def test_bad_arguments_are_refused(self):
+        r = run([sys.executable, os.path.join(SCRIPTS, "constant_policy_returns.py"), "--env",
+                 "CoinRun", "--epsilon", "2"])
+        self.assertEqual(r.returncode, 2, r.stdout)
+        self.assertIn("--epsilon in [0, 1]", r.stdout)
 
 
 if __name__ == "__main__":
