@@ -13,6 +13,7 @@
 
 #include <unistd.h>
 
+#include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
 #include "base/atomic_file.h"
@@ -131,13 +132,20 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
                                 evaluation_options(config.schedule, config.schedule.eval_episodes,
                                                    eval_seed, random_actions));
       // The second protocol starts its copies from the same seeds, so the two differ only in
-      // the random actions and the step cap.
+      // the random actions and the step cap; when the run's own protocol is that one already,
+      // its result is the second one's.
       if (greedy_episodes > 0)
-        greedy = eval::evaluate_greedy(*method, make,
-                                       greedy_evaluation_options(greedy_episodes, eval_seed));
+        greedy =
+            greedy_protocol(config.schedule) && greedy_episodes == config.schedule.eval_episodes
+                ? result
+                : eval::evaluate_greedy(*method, make,
+                                        greedy_evaluation_options(greedy_episodes, eval_seed));
     }
     methods::require_finite(
         result.mean, "the evaluation return at " + std::to_string(interactions) + " interactions");
+    if (greedy_episodes > 0)
+      methods::require_finite(greedy.mean, "the greedy evaluation return at " +
+                                               std::to_string(interactions) + " interactions");
     CurveRow row;
     row.env = config.env.name;
     row.method = config.method;
@@ -158,13 +166,11 @@ std::vector<CurveRow> run_one_seed(const config::ExperimentConfig& base_config,
       const auto timed = phases.measure(Phase::Writing);
       hooks.rows_changed(all_rows);
     }
-    if (greedy_episodes > 0)
-      spdlog::info(
-          "{} seed {} interactions {:>5}: return {:8.2f} ± {:.2f} (greedy {:.2f} ± {:.2f})",
-          config.method, seed, interactions, result.mean, result.std, greedy.mean, greedy.std);
-    else
-      spdlog::info("{} seed {} interactions {:>5}: return {:8.2f} ± {:.2f}", config.method, seed,
-                   interactions, result.mean, result.std);
+    const std::string greedy_text =
+        greedy_episodes > 0 ? fmt::format(" (greedy {:.2f} ± {:.2f})", greedy.mean, greedy.std)
+                            : "";
+    spdlog::info("{} seed {} interactions {:>5}: return {:8.2f} ± {:.2f}{}", config.method, seed,
+                 interactions, result.mean, result.std, greedy_text);
   };
 
   const int64_t budget = method->learns_online() ? config.schedule.interactions : 0;

@@ -224,4 +224,15 @@ TEST_CASE("schedule.greedy_eval_episodes adds the greedy protocol beside the run
   CHECK(plain[4] == fields[4]);  // return_mean
   CHECK(plain[5] == fields[5]);  // return_std
   CHECK_THAT(plain_curve[0], !Catch::Contains("greedy_return_mean"));
+  // A run whose own protocol is the greedy one reports it in both columns.
+  const auto same = run_ilpo(
+      "run --set method=expert --set schedule.interactions=0 --set schedule.eval_episodes=3 "
+      "--set schedule.greedy_eval_episodes=3 --out " +
+      dir.str() + "/same");
+  INFO(same.output);
+  REQUIRE(same.status == 0);
+  const auto same_curve = read_lines(dir.str() + "/same/curves.csv");
+  REQUIRE(same_curve.size() == 2);
+  CHECK_THAT(same_curve[1], Catch::Contains(",500,0,3,"));
+  CHECK_THAT(same_curve[1], Catch::EndsWith(",500,0"));
 }
