@@ -82,7 +82,7 @@ TEST_CASE("coinrun_original_table.py: both protocols' final returns per level an
     if (with_unknown_row)
       curves << "CoinRun__ilpo__act-marginal__outcome_memory-true__s" << s
              << ",marginal,true,,,CoinRun,ilpo," << s << ",20,5,0,10,,,5\n";
-    for (const std::string run : {paper, "CoinRun__expert__s" + s}) {
+    for (const std::string& run : {paper, "CoinRun__expert__s" + s}) {
       std::filesystem::create_directories(sweep / "runs" / run);
       std::ofstream(sweep / "runs" / run / "sweep_run.json")
           << "{\"status\": \"" << (seed == 1 && run == paper ? "failed" : "ok")
