@@ -150,7 +150,7 @@ def table(outs, figure):
     printed = 0
     for level, level_text in LEVELS:
         results = {}  # row name -> list of (final row, seconds)
-        agreement = []
+        agreement, information = [], []
         for sweep in sweeps(outs, level):
             path = os.path.join(sweep, "curves.csv")
             if no_finished_runs(path):  # a sweep still running writes its header first
@@ -168,6 +168,9 @@ def table(outs, figure):
                 if name == ROWS[0][2] and row.get("step1_val_label_agreement"):
                     agreement.append((number(path, row, "step1_val_label_agreement"),
                                       number(path, row, "step1_val_label_chance")))
+                    # Runs before the column existed (models 0-2 of the kept table) lack it.
+                    if row.get("step1_val_label_information"):
+                        information.append(number(path, row, "step1_val_label_information"))
         if not results:
             continue
         print(f"### CoinRun {level_text}\n\n{PROTOCOL_TEXT}.\n")
@@ -189,6 +192,13 @@ def table(outs, figure):
             print(f"\nStep 1's validation label agreement with the planner's actions: mean {a:.3f} "
                   f"against {c:.3f} for labels without information, above it on {better} of "
                   f"{len(agreement)} models.")
+        if information:
+            print(f"The share of the action's uncertainty step 1's labels remove, I(z; a) / H(a) "
+                  f"on the validation demonstrations: mean {sum(information) / len(information):.3f}"
+                  f" (min {min(information):.3f}, max {max(information):.3f}) on "
+                  f"{len(information)} of the {len(agreement)} models"
+                  + (" (the others' runs predate the column)."
+                     if len(information) < len(agreement) else "."))
         print()
         printed += 1
     if not printed:

@@ -89,6 +89,21 @@ TEST_CASE("label agreement uses the best latent-to-action map", "[ilpo][step2]")
   CHECK(r.chance == Approx(3.0 / 6.0));  // action 2 in 3 of the 6 rows
   CHECK(r.latent_to_action == std::vector<int64_t>{2, 0, -1});
   CHECK(r.counts[0 * 3 + 2] == 3);
+  // I(z; a) / H(a) = 1 - H(a | z) / H(a): latent 1 leaves no doubt, latent 0 leaves (3/4, 1/4).
+  const auto entropy = [](std::vector<double> p) {
+    double h = 0.0;
+    for (const double q : p) h -= q * std::log(q);
+    return h;
+  };
+  CHECK(r.information ==
+        Approx(1.0 - 4.0 / 6.0 * entropy({0.75, 0.25}) / entropy({2.0 / 6, 1.0 / 6, 3.0 / 6})));
+  // Labels independent of the action carry nothing; labels equal to it carry everything.
+  const torch::Tensor half = torch::tensor({0, 1, 0, 1}, torch::kInt64);
+  const torch::Tensor pairs = torch::tensor({0, 0, 1, 1}, torch::kInt64);
+  CHECK(methods::label_agreement(half, pairs, 2, 2).information == Approx(0.0).margin(1e-12));
+  CHECK(methods::label_agreement(pairs, pairs, 2, 2).information == Approx(1.0));
+  // One action in every row: nothing to explain, so nothing explained.
+  CHECK(methods::label_agreement(half, torch::zeros({4}, torch::kInt64), 2, 2).information == 0.0);
   CHECK(methods::label_agreement(torch::empty({0}, torch::kInt64), torch::empty({0}, torch::kInt64),
                                  2, 2)
             .agreement == 0.0);

@@ -66,7 +66,7 @@ TEST_CASE("coinrun_original_table.py: both protocols' final returns per level an
   const std::string header =
       "run,ilpo.act,ilpo.outcome_memory,ilpo.reset_on_misfit,schedule.train_episode_steps,env,"
       "method,seed,interactions,return_mean,return_std,episodes,step1_val_label_agreement,"
-      "step1_val_label_chance,greedy_return_mean\n";
+      "step1_val_label_chance,greedy_return_mean,step1_val_label_information\n";
   // Two step-2 seeds of the paper's row and of the planner on the easy level; the final
   // evaluation (interactions 20) is the one that counts, for each protocol's column.
   const auto write_sweep = [&](int seed, bool with_unknown_row) {
@@ -77,7 +77,8 @@ TEST_CASE("coinrun_original_table.py: both protocols' final returns per level an
     std::ofstream curves(sweep / "curves.csv");
     curves << header << paper << ",argmax_latent,,,,CoinRun,ilpo," << s << ",0,0,0,10,0.7,0.7,0\n"
            << paper << ",argmax_latent,,,,CoinRun,ilpo," << s << ",20," << (seed == 0 ? "4" : "8")
-           << ",0,10," << (seed == 0 ? "0.8" : "0.7") << ",0.7," << (seed == 0 ? "10" : "0") << "\n"
+           << ",0,10," << (seed == 0 ? "0.8" : "0.7") << ",0.7," << (seed == 0 ? "10,0.25" : "0")
+           << "\n"
            << "CoinRun__expert__s" << s << ",,,,,CoinRun,expert," << s << ",20,10,0,10,,,10\n";
     if (with_unknown_row)
       curves << "CoinRun__ilpo__act-marginal__outcome_memory-true__s" << s
@@ -119,6 +120,10 @@ TEST_CASE("coinrun_original_table.py: both protocols' final returns per level an
                                         "10.00 ± 0.00 | 2/2 | 2 | 2.0 |"));
   CHECK_THAT(ok.output, Catch::Contains("mean 0.750 against 0.700 for labels without information, "
                                         "above it on 1 of 2 models"));
+  // The information column, where a run has it (seed 1's, like the kept table's first models,
+  // predates it).
+  CHECK_THAT(ok.output, Catch::Contains("mean 0.250 (min 0.250, max 0.250) on 1 of the 2 models "
+                                        "(the others' runs predate the column)."));
   // keep: the finished sweep only (seed 1 has a failed run; seed 2 lists a run not yet
   // started), then a table from the kept copy.
   write_sweep(2, false);

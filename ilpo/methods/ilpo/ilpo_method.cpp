@@ -258,6 +258,7 @@ void IlpoMethod::compute_offline_diagnostics() {
         label_agreement(torch::cat(labels), val.actions, latents_, spec_.num_actions);
     val_label_agreement_ = a.agreement;
     val_label_chance_ = a.chance;
+    val_label_information_ = a.information;
   }
 }
 
@@ -350,6 +351,7 @@ std::vector<Metric> IlpoMethod::metrics() const {
   const double nan = std::nan("");
   m.push_back({"step1_val_label_agreement", val_label_agreement_.value_or(nan)});
   m.push_back({"step1_val_label_chance", val_label_chance_.value_or(nan)});
+  m.push_back({"step1_val_label_information", val_label_information_.value_or(nan)});
   m.push_back({"step1_val_policy_top_share", val_policy_top_share_.value_or(nan)});
   const int64_t rows = learner_ ? learner_->size() : 0;
   m.push_back({"step2_buffer", static_cast<double>(rows)});

@@ -121,7 +121,8 @@ class IlpoMethod : public Method {
   bool trained_ = false;
 
   // Diagnostics (never used for training).
-  std::optional<double> val_label_agreement_, val_label_chance_, val_policy_top_share_;
+  std::optional<double> val_label_agreement_, val_label_chance_, val_label_information_,
+      val_policy_top_share_;
   std::deque<double> recent_losses_;
   int64_t explored_ = 0, acted_ = 0;
 };

@@ -1,6 +1,7 @@
 #include "ilpo/methods/ilpo/latent_labeling.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <torch/torch.h>
 
@@ -52,6 +53,40 @@ torch::Tensor closest_latents(nets::LatentModelImpl& model, const torch::Tensor&
   return latent_distances(model, raw_states, raw_next_states, distance).argmin(1);
 }
 
+namespace {
+
+// I(z; a) / H(a) of a latents x actions table of counts (row-major), in nats over nats.
+double normalized_information(const std::vector<int64_t>& counts, int64_t num_latents,
+                              int64_t num_actions) {
+  std::vector<double> latent_total(static_cast<size_t>(num_latents), 0.0);
+  std::vector<double> action_total(static_cast<size_t>(num_actions), 0.0);
+  double rows = 0.0;
+  for (int64_t l = 0; l < num_latents; ++l)
+    for (int64_t act = 0; act < num_actions; ++act) {
+      const double c = static_cast<double>(counts[static_cast<size_t>(l * num_actions + act)]);
+      latent_total[static_cast<size_t>(l)] += c;
+      action_total[static_cast<size_t>(act)] += c;
+      rows += c;
+    }
+  double action_entropy = 0.0;
+  for (const double c : action_total)
+    if (c > 0.0) action_entropy -= c / rows * std::log(c / rows);
+  if (action_entropy <= 0.0) return 0.0;
+  double information = 0.0;
+  for (int64_t l = 0; l < num_latents; ++l)
+    for (int64_t act = 0; act < num_actions; ++act) {
+      const double c = static_cast<double>(counts[static_cast<size_t>(l * num_actions + act)]);
+      if (c > 0.0)
+        information += c / rows *
+                       std::log(c * rows /
+                                (latent_total[static_cast<size_t>(l)] *
+                                 action_total[static_cast<size_t>(act)]));
+    }
+  return std::max(0.0, information / action_entropy);
+}
+
+}  // namespace
+
 LabelAgreement label_agreement(const torch::Tensor& latents, const torch::Tensor& actions,
                                int64_t num_latents, int64_t num_actions) {
   LabelAgreement result;
@@ -88,6 +123,7 @@ LabelAgreement label_agreement(const torch::Tensor& latents, const torch::Tensor
     most_common = std::max(most_common, total);
   }
   result.chance = static_cast<double>(most_common) / static_cast<double>(result.rows);
+  result.information = normalized_information(result.counts, num_latents, num_actions);
   return result;
 }
 

@@ -47,6 +47,12 @@ struct LabelAgreement {
   /// The agreement labels carrying no information would get (one latent for every row): the
   /// most common action's share. Agreement is only as good as its margin over this.
   double chance = 0.0;
+  /// I(z; a) / H(a) of the co-occurrences: the share of the action's uncertainty the label
+  /// removes, 0 for labels independent of the action and 1 for labels that determine it (0 when
+  /// every row has one action). Unlike `agreement` it sees a label that shifts the odds without
+  /// changing any latent's commonest action. A plug-in estimate: with few rows per cell it is
+  /// biased upwards, by about (latents - 1)(actions - 1) / (2 rows H(a)) for independent labels.
+  double information = 0.0;
   std::vector<int64_t> latent_to_action;  ///< the map; -1 for latents that never occur
   std::vector<int64_t> counts;            ///< latents x actions co-occurrence counts, row-major
   int64_t rows = 0;
