@@ -40,6 +40,7 @@ struct LabelsArgs {
   bool remap_table = false;  // also print π_ξ(a | z, s) in full and the greedy action's scores
   std::string oracle;        // "expected" or "likeliest": play one episode as a remap that knows
                              // every action's outcome would
+  int max_steps = 0;         // the oracle's episode cap; 0: the env's own limit
 };
 
 std::vector<int> parse_walk(const std::string& text, int num_actions) {
@@ -92,7 +93,8 @@ std::pair<torch::Tensor, torch::Tensor> every_action_outcome(nets::LatentModelIm
 // latent, and in the air every action does.) If this policy fails, no step 2 can succeed with
 // these step-1 models; if it succeeds, step 2 is what falls short.
 void play_oracle(nets::LatentModelImpl& model, envs::Env& env, uint64_t seed,
-                 methods::LabelDistance distance, bool expected, const torch::Device& device) {
+                 methods::LabelDistance distance, bool expected, int max_steps,
+                 const torch::Device& device) {
   envs::Observation observation = env.reset(seed);
   double total = 0.0;
   std::string actions;
@@ -108,10 +110,14 @@ void play_oracle(nets::LatentModelImpl& model, envs::Env& env, uint64_t seed,
     const envs::StepResult r = env.step(best);
     total += r.reward;
     actions += (t ? "," : "") + std::to_string(best);
-    if (r.terminated || r.truncated) {
+    const bool capped = max_steps > 0 && t + 1 >= max_steps;
+    if (r.terminated || r.truncated || capped) {
       std::printf("oracle (%s): return %g after %d steps (%s)\nactions: %s\n",
                   expected ? "expected" : "likeliest", total, t + 1,
-                  r.terminated ? "terminated" : "truncated", actions.c_str());
+                  r.terminated  ? "terminated"
+                  : r.truncated ? "truncated"
+                                : "stopped at --max-steps",
+                  actions.c_str());
       return;
     }
     observation = r.observation;
@@ -143,9 +149,12 @@ void run_labels(const LabelsArgs& args) {
                      methods::IlpoMethod::kStep2CheckpointFile);
   torch::NoGradGuard no_grad;
   model.eval();
+  if (args.oracle.empty() && args.max_steps > 0)
+    throw InputError("--max-steps caps the --oracle's episode: add --oracle");
   if (!args.oracle.empty()) {
     if (!walk.empty()) throw InputError("--oracle plays its own episode: drop --walk");
-    play_oracle(model, *env, args.seed, distance, args.oracle == "expected", device);
+    play_oracle(model, *env, args.seed, distance, args.oracle == "expected", args.max_steps,
+                device);
     return;
   }
   std::printf(
@@ -242,6 +251,10 @@ void add_labels_command(CLI::App& app) {
                   "its return (step 1's ceiling): expected (argmin_a sum_z pi(z|s) log(1 + d)) "
                   "or likeliest (argmin_a d to argmax pi(z|s)'s prediction)")
       ->check(CLI::IsMember({"expected", "likeliest"}));
+  cmd->add_option("--max-steps", args->max_steps,
+                  "with --oracle: stop its episode after this many steps (default: the env's "
+                  "own limit)")
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([args] { run_labels(*args); });
 }
 

@@ -98,6 +98,7 @@ TEST_CASE("ilpo labels labels each action's outcome along a walk", "[cli][labels
 
   // --oracle: one episode acted from every action's true outcome; CartPole pays 1 per step, so
   // the return is the episode's length, and the action list has one entry per step.
+  int expected_steps = 0;
   for (const std::string rule : {"expected", "likeliest"}) {
     const CommandResult o =
         run_ilpo("labels " + out + "/seed_0/ilpo_step1.pt --env CartPole-v1 --oracle " + rule);
@@ -112,10 +113,24 @@ TEST_CASE("ilpo labels labels each action's outcome along a walk", "[cli][labels
     in >> total >> after >> steps;
     CHECK(steps >= 1);
     CHECK(total == steps);
+    if (rule == "expected") expected_steps = steps;
     const auto actions = lines_starting_with(o.output, "actions: ");
     REQUIRE(actions.size() == 1);
     CHECK(std::count(actions[0].begin(), actions[0].end(), ',') == steps - 1);
   }
+  // --max-steps stops the oracle's episode there (the same episode: the oracle is
+  // deterministic), and is refused without --oracle.
+  REQUIRE(expected_steps > 3);
+  const CommandResult capped =
+      run_ilpo("labels " + out + "/seed_0 --env CartPole-v1 --oracle expected --max-steps 3");
+  INFO(capped.output);
+  CHECK(capped.status == 0);
+  CHECK_THAT(capped.output, Catch::Contains("oracle (expected): return 3 after 3 steps (stopped "
+                                            "at --max-steps)"));
+  const CommandResult cap_alone =
+      run_ilpo("labels " + out + "/seed_0 --env CartPole-v1 --max-steps 3");
+  CHECK(cap_alone.status == 2);
+  CHECK_THAT(cap_alone.output, Catch::Contains("--max-steps caps the --oracle's episode"));
   const CommandResult oracle_walk =
       run_ilpo("labels " + out + "/seed_0 --env CartPole-v1 --oracle expected --walk 1");
   CHECK(oracle_walk.status == 2);
