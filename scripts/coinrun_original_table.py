@@ -4,7 +4,9 @@ per level (easy, hard), one row per method and step-2 variant and, for each eval
 (the paper's, greedy), the mean ± standard deviation over runs of the final return (the last
 evaluation's mean over its episodes) and how many runs reached the coin in every episode of that
 evaluation (a final return of 10). Then the runs' count, their mean minutes and, for ILPO, step
-1's label agreement against the chance level.
+1's label agreement against the chance level, the share of the action's uncertainty its labels
+remove (where the runs report it), and step 1's ceiling from OUT/oracle/LEVEL/m<K>.txt
+(scripts/coinrun_original_oracle.py).
 
 usage: scripts/coinrun_original_table.py OUT [OUT ...] [--plot FIG.png]
        scripts/coinrun_original_table.py --keep OUT DEST
@@ -20,14 +22,15 @@ runs against the interactions (the planner and random actions as horizontal line
 a temporary name and renamed.
 
 --keep copies each finished sweep below OUT/rows (every run's record says ok) to
-DEST/rows/LEVEL/s<S>: its curves.csv and a seconds.csv of run, seconds. It refuses to replace a
-different curves.csv. Bad input: one line on stderr, exit status 2.
+DEST/rows/LEVEL/s<S>: its curves.csv and a seconds.csv of run, seconds; and OUT/oracle/LEVEL/
+m<K>.txt to DEST/oracle/LEVEL. It refuses to replace a different curves.csv or oracle file. Bad input: one line on stderr, exit status 2.
 """
 import csv
 import glob
 import json
 import math
 import os
+import re
 import shutil
 import sys
 import tempfile
@@ -129,6 +132,50 @@ def sweeps(outs, level):
     return [s for s in found if os.path.isfile(os.path.join(s, "curves.csv"))]
 
 
+ORACLE_LINE = re.compile(r"oracle \((expected|likeliest)\): return (\S+) after (\d+) steps")
+
+
+def oracles(outs, level):
+    """{rule: [(model, return, steps)]} from OUT/oracle/LEVEL/m<K>.txt
+    (scripts/coinrun_original_oracle.py), and the step cap they were played under."""
+    found, caps = {}, set()
+    for out in outs:
+        for path in sorted(glob.glob(os.path.join(out, "oracle", level, "m*.txt"))):
+            with open(path) as f:
+                text = f.read()
+            cap = re.search(r"at most (\d+) steps", text)
+            lines = ORACLE_LINE.findall(text)
+            if not cap or sorted(rule for rule, _, _ in lines) != ["expected", "likeliest"]:
+                raise BadInput(f"{path}: expected the output of scripts/coinrun_original_oracle.py "
+                               "(a header and one oracle line per rule)")
+            caps.add(int(cap.group(1)))
+            for rule, value, steps in lines:
+                found.setdefault(rule, []).append(
+                    (os.path.basename(path)[:-4], float(value), int(steps)))
+    return found, caps
+
+
+def oracle_text(found, caps):
+    """The table's line on step 1's ceiling, or None without oracle files."""
+    if not found:
+        return None
+    parts = []
+    for rule, what in (("expected", "the expected-fit rule"),
+                       ("likeliest", "the likeliest-latent rule (the paper's step 2 with a "
+                                     "perfect remap)")):
+        results = found.get(rule, [])
+        reached = [steps for _, value, steps in results if value >= 10.0 - 1e-9]
+        span = f"{min(reached)}" if reached and min(reached) == max(reached) else (
+            f"{min(reached)}-{max(reached)}" if reached else "")
+        steps = f" (in {span} steps)" if reached else ""
+        parts.append(f"{what} reaches the coin with {len(reached)} of {len(results)} "
+                     f"models{steps}")
+    cap = "/".join(str(c) for c in sorted(caps))
+    return ("Step 1's ceiling (scripts/coinrun_original_oracle.py: `ilpo labels --oracle`, every "
+            f"action's outcome known, one episode of at most {cap} steps): " + "; ".join(parts)
+            + ".")
+
+
 def mean_std(values):
     mean = sum(values) / len(values)
     if len(values) < 2:
@@ -199,6 +246,9 @@ def table(outs, figure):
                   f"{len(information)} of the {len(agreement)} models"
                   + (" (the others' runs predate the column)."
                      if len(information) < len(agreement) else "."))
+        line = oracle_text(*oracles(outs, level))
+        if line:
+            print(line)
         print()
         printed += 1
     if not printed:
@@ -288,6 +338,30 @@ def listed_runs(sweep):
     return count
 
 
+def write_into_place(data, path):
+    """Writes bytes to a temporary name beside `path`, then renames: a stopped copy leaves no half
+    a file."""
+    fd, tmp = tempfile.mkstemp(dir=os.path.dirname(path), prefix=f".{os.path.basename(path)}.")
+    with os.fdopen(fd, "wb") as f:
+        f.write(data)
+    rename_into_place(tmp, path)
+
+
+def copy_unless_kept(source, target):
+    """Copies `source` to `target`; False if `target` holds the same bytes already; refuses to
+    replace different ones."""
+    with open(source, "rb") as f:
+        data = f.read()
+    if os.path.isfile(target):
+        with open(target, "rb") as f:
+            if f.read() != data:
+                raise BadInput(f"{target}: differs from {source}; not replaced")
+        return False
+    os.makedirs(os.path.dirname(target), exist_ok=True)
+    write_into_place(data, target)
+    return True
+
+
 def keep(out, dest):
     if not os.path.isdir(out):
         raise BadInput(f"{out}: not a directory")
@@ -301,27 +375,25 @@ def keep(out, dest):
                       file=sys.stderr)
                 continue
             target = os.path.join(dest, "rows", level, os.path.basename(sweep))
-            source_curves = os.path.join(sweep, "curves.csv")
-            with open(source_curves, "rb") as f:
-                curves = f.read()
-            old = os.path.join(target, "curves.csv")
-            if os.path.isfile(old):
-                with open(old, "rb") as f:
-                    if f.read() != curves:
-                        raise BadInput(f"{old}: differs from {source_curves}; not replaced")
+            kept_curves = os.path.join(target, "curves.csv")
+            if os.path.isfile(kept_curves):
+                copy_unless_kept(os.path.join(sweep, "curves.csv"), kept_curves)  # refuses a change
                 continue
             os.makedirs(target, exist_ok=True)
             seconds = "run,seconds\n" + "".join(
                 f"{run},{float(r.get('seconds', 0.0)):.1f}\n" for run, r in sorted(records.items()))
-            # Written, then renamed: a stopped copy leaves no half a file.
-            for name, data in (("seconds.csv", seconds.encode()), ("curves.csv", curves)):
-                fd, tmp = tempfile.mkstemp(dir=target, prefix=f".{name}.")
-                with os.fdopen(fd, "wb") as f:
-                    f.write(data)
-                rename_into_place(tmp, os.path.join(target, name))
+            # seconds.csv first: a sweep counts as kept once its curves.csv is there.
+            write_into_place(seconds.encode(), os.path.join(target, "seconds.csv"))
+            copy_unless_kept(os.path.join(sweep, "curves.csv"), kept_curves)
             print(f"kept {sweep} in {target}")
             kept += 1
-    print(f"{kept} sweep(s) kept")
+    for level, _ in LEVELS:
+        for source in sorted(glob.glob(os.path.join(out, "oracle", level, "m*.txt"))):
+            target = os.path.join(dest, "oracle", level, os.path.basename(source))
+            if copy_unless_kept(source, target):
+                print(f"kept {source} in {target}")
+                kept += 1
+    print(f"{kept} sweep(s) and oracle file(s) kept")
 
 
 def main():

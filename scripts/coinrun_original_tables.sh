@@ -5,6 +5,7 @@
 #
 #   scripts/coinrun_original_tables.sh run OUT [--models N] [--first K] [--streams 1|2]
 #                                      [--jobs J] [--ilpo BINARY] [--set KEY=VALUE ...]
+#   scripts/coinrun_original_tables.sh oracle OUT [--ilpo BINARY]
 #   scripts/coinrun_original_tables.sh table OUT [OUT ...] [--plot FIG.png]
 #   scripts/coinrun_original_tables.sh keep OUT DEST
 #
@@ -12,7 +13,8 @@
 # (configs/paper/coinrun_original_step1_cpu.yaml, OUT/step1/mK); (2) for each level L (2: easy,
 # 2973: hard) and step-2 stream S (S = K, and with --streams 2 also the held-out S = K + N), the
 # rows sweep of configs/paper/coinrun_original_cpu.yaml with --set seeds=[S] and
-# ilpo.step1_checkpoint set to model K (OUT/rows/L/sS). Each of its runs evaluates under both
+# ilpo.step1_checkpoint set to model K (OUT/rows/L/sS); between the two, step 1's ceiling on
+# both levels (oracle, below). Each of its runs evaluates under both
 # protocols: the paper's (return_mean) and greedy (schedule.greedy_eval_episodes:
 # greedy_return_mean). BCO, the planner and random actions run with the same seeds S. Both
 # levels of model K come before model K + 1, so a stopped run leaves whole models; --first K
@@ -20,23 +22,26 @@
 # run the same command again after an interruption. The --set overrides go to every run (e.g. a
 # tiny pipeline check: --set demos.generate.steps=600 --set ilpo.epochs=1
 # --set schedule.interactions=20).
+# oracle: scripts/coinrun_original_oracle.py OUT: for every step-1 model below OUT without one,
+# `ilpo labels --oracle` with both rules on its level, at most 200 steps, into OUT/oracle/L/mK.txt
+# (what step 2 would reach if it knew every action's outcome).
 # table: prints scripts/coinrun_original_table.py OUT... (mean ± std of the final return per
-# level, protocol and row, over every finished sweep below the OUTs; --plot also draws the
-# figure).
-# keep: copies each finished rows sweep's merged curves.csv from OUT to DEST/rows/L/sS (the
-# repository keeps its measured ones in docs/results/coinrun_original), refusing to overwrite a
-# different one.
+# level, protocol and row, over every finished sweep below the OUTs, and the oracles; --plot also
+# draws the figure).
+# keep: copies each finished rows sweep's merged curves.csv from OUT to DEST/rows/L/sS, and the
+# oracle files to DEST/oracle/L (the repository keeps its measured ones in
+# docs/results/coinrun_original), refusing to overwrite a different one.
 # Defaults: --models 10 --first 0 --streams 1 --jobs 2 --ilpo build/ilpo.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-usage() { sed -n '2,29p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,35p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 [ $# -ge 2 ] || usage
 mode=$1
 . scripts/python_env.sh  # ILPO_PYTHON: an interpreter with matplotlib and yaml
 case $mode in
   table) shift; exec "$ILPO_PYTHON" scripts/coinrun_original_table.py "$@" ;;
   keep) [ $# -eq 3 ] || usage; exec "$ILPO_PYTHON" scripts/coinrun_original_table.py --keep "$2" "$3" ;;
-  run) out=$2; shift 2 ;;
+  run | oracle) out=$2; shift 2 ;;
   *) usage ;;
 esac
 models=10 first=0 streams=1 jobs=2 ilpo=build/ilpo
@@ -52,6 +57,9 @@ while [ $# -gt 0 ]; do
     *) usage ;;
   esac
 done
+if [ "$mode" = oracle ]; then
+  exec "$ILPO_PYTHON" scripts/coinrun_original_oracle.py "$out" --ilpo "$ilpo"
+fi
 [[ $models =~ ^[1-9][0-9]*$ ]] || { echo "--models: expected a count >= 1" >&2; exit 2; }
 [[ $first =~ ^[0-9]+$ ]] && [ "$first" -lt "$models" ] ||
   { echo "--first: expected a model index below --models" >&2; exit 2; }
@@ -60,14 +68,23 @@ levels=(2 2973)
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
 
+model_of() {  # model_of K LEVEL: model K's step-1 checkpoint for LEVEL
+  echo "$out/step1/m$1/runs/CoinRun__ilpo__start_level-$2__s$1/seed_$1/ilpo_step1.pt"
+}
+
 for ((k = first; k < models; k++)); do
   echo "== step 1: model $k on both levels"
   # The user's overrides first, then interactions 0: the step-1 models only.
   "$ilpo" sweep configs/paper/coinrun_original_step1_cpu.yaml --set "seeds=[$k]" \
     ${sets[@]+"${sets[@]}"} --set schedule.interactions=0 --jobs "$jobs" --out "$out/step1/m$k"
   for level in "${levels[@]}"; do
-    model="$out/step1/m$k/runs/CoinRun__ilpo__start_level-${level}__s$k/seed_$k/ilpo_step1.pt"
-    [ -f "$model" ] || { echo "$model: missing after step 1" >&2; exit 1; }
+    [ -f "$(model_of "$k" "$level")" ] ||
+      { echo "$(model_of "$k" "$level"): missing after step 1" >&2; exit 1; }
+  done
+  echo "== step 1's ceiling: model $k on both levels"
+  "$ILPO_PYTHON" scripts/coinrun_original_oracle.py "$out" --ilpo "$ilpo"
+  for level in "${levels[@]}"; do
+    model=$(model_of "$k" "$level")
     for ((stream = 0; stream < streams; stream++)); do
       s=$((k + stream * models))
       echo "== level $level, model $k, step-2 seed $s, both evaluation protocols"

@@ -108,6 +108,17 @@ TEST_CASE("coinrun_original_table.py: both protocols' final returns per level an
   const auto running = dir.path / "out" / "rows" / "2973" / "s0";
   std::filesystem::create_directories(running);
   std::ofstream(running / "curves.csv") << "run,ilpo.act\n";
+  // Step 1's ceiling, as scripts/coinrun_original_oracle.py writes it, for two models.
+  const auto oracle_dir = dir.path / "out" / "oracle" / "2";
+  std::filesystem::create_directories(oracle_dir);
+  std::ofstream(oracle_dir / "m0.txt")
+      << "# step1/m0/runs/x/seed_0/ilpo_step1.pt on CoinRun start_level=2, at most 200 steps\n"
+      << "oracle (expected): return 10 after 22 steps (terminated)\nactions: 1,1\n"
+      << "oracle (likeliest): return 0 after 200 steps (stopped at --max-steps)\nactions: 0\n";
+  std::ofstream(oracle_dir / "m1.txt")
+      << "# step1/m1/runs/x/seed_1/ilpo_step1.pt on CoinRun start_level=2, at most 200 steps\n"
+      << "oracle (expected): return 10 after 25 steps (terminated)\nactions: 1,1\n"
+      << "oracle (likeliest): return 10 after 24 steps (terminated)\nactions: 1,1\n";
   const auto ok = run_shell(test_python() + " " + script + " " + out);
   INFO(ok.output);
   REQUIRE(ok.status == 0);
@@ -124,6 +135,11 @@ TEST_CASE("coinrun_original_table.py: both protocols' final returns per level an
   // predates it).
   CHECK_THAT(ok.output, Catch::Contains("mean 0.250 (min 0.250, max 0.250) on 1 of the 2 models "
                                         "(the others' runs predate the column)."));
+  CHECK_THAT(ok.output,
+             Catch::Contains("one episode of at most 200 steps): the expected-fit rule reaches the "
+                             "coin with 2 of 2 models (in 22-25 steps); the likeliest-latent rule "
+                             "(the paper's step 2 with a perfect remap) reaches the coin with 1 of "
+                             "2 models (in 24 steps)."));
   // keep: the finished sweep only (seed 1 has a failed run; seed 2 lists a run not yet
   // started), then a table from the kept copy.
   write_sweep(2, false);
@@ -137,6 +153,7 @@ TEST_CASE("coinrun_original_table.py: both protocols' final returns per level an
   CHECK_THAT(k.output, Catch::Contains("s2: not finished, not kept"));
   CHECK(std::filesystem::exists(dir.path / "kept" / "rows" / "2" / "s0" / "seconds.csv"));
   CHECK_FALSE(std::filesystem::exists(dir.path / "kept" / "rows" / "2" / "s1"));
+  CHECK(std::filesystem::exists(dir.path / "kept" / "oracle" / "2" / "m1.txt"));
   const auto png = dir.path / "kept" / "coinrun.png";
   const auto from_kept =
       run_shell(test_python() + " " + script + " " + kept + " --plot " + png.string());

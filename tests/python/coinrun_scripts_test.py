@@ -1,5 +1,6 @@
 """The CoinRun diagnostic scripts on the 2018 game's rules: scripts/action_identifiability.py on
-a real dataset, and scripts/constant_policy_returns.py.
+a real dataset, scripts/constant_policy_returns.py, and scripts/coinrun_original_oracle.py on
+real step-1 models.
 
 Usage: coinrun_scripts_test.py ILPO_BINARY [unittest arguments]
 Run by CTest (tests/CMakeLists.txt) with PYTHONPATH naming build/python; exits 77 (skipped)
@@ -7,8 +8,10 @@ where Python lacks numpy or h5py. `ilpo collect` records 300 planner steps on th
 configs/paper/coinrun_original_cpu.yaml; the script replays them and measures what one step's
 frames tell about the action.
 """
+import glob
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -103,6 +106,69 @@ class ConstantPolicyReturns(unittest.TestCase):
                  "CoinRun", "--epsilon", "2"])
         self.assertEqual(r.returncode, 2, r.stdout)
         self.assertIn("--epsilon in [0, 1]", r.stdout)
+
+
+class StepOneOracle(unittest.TestCase):
+    """scripts/coinrun_original_oracle.py on real step-1 models of both levels: a one-epoch step 1
+    from 600 demonstration steps, as scripts/coinrun_original_tables.sh trains them."""
+
+    @classmethod
+    def setUpClass(cls):
+        try:
+            import yaml  # noqa: F401  (the script reads each run's config.yaml with it)
+        except ImportError:
+            raise unittest.SkipTest("%s lacks yaml (Debian: python3-yaml)" % sys.executable)
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.out = os.path.join(cls.tmp.name, "out")
+        r = run([ILPO, "sweep", os.path.join(SCRIPTS, "..", "configs", "paper",
+                                             "coinrun_original_step1_cpu.yaml"), "--set",
+                 "seeds=[0]", "--set", "demos.generate.steps=600", "--set", "ilpo.epochs=1",
+                 "--set", "demos.cache_dir=" + os.path.join(cls.tmp.name, "demos"), "--jobs", "1",
+                 "--out", os.path.join(cls.out, "step1", "m0")])
+        if r.returncode != 0:
+            raise AssertionError("ilpo sweep failed:\n" + r.stdout)
+
+    def oracle(self, *extra):
+        return run([sys.executable, os.path.join(SCRIPTS, "coinrun_original_oracle.py"), self.out,
+                    "--ilpo", ILPO] + list(extra))
+
+    def test_each_level_gets_both_rules_once(self):
+        r = self.oracle("--max-steps", "3")
+        self.assertEqual(r.returncode, 0, r.stdout)
+        self.assertIn("2 oracle file(s) written", r.stdout)
+        for level in ("2", "2973"):
+            with open(os.path.join(self.out, "oracle", level, "m0.txt")) as f:
+                text = f.read()
+            # The header names the model relative to OUT, so a kept copy says nothing of this
+            # machine.
+            self.assertTrue(text.startswith("# step1/m0/runs/"), text)
+            self.assertIn("start_level=%s" % level, text)
+            self.assertIn("at most 3 steps", text)
+            for rule in ("expected", "likeliest"):
+                # 3 steps are too few to reach either coin (the planner needs 20 and 71).
+                self.assertRegex(text, r"oracle \(%s\): return 0 after 3 steps \(stopped at "
+                                 r"--max-steps\)\nactions: \d,\d,\d\n" % rule)
+        again = self.oracle("--max-steps", "3")
+        self.assertEqual(again.returncode, 0, again.stdout)
+        self.assertIn("0 oracle file(s) written", again.stdout)
+
+    def test_bad_input_is_refused(self):
+        r = run([sys.executable, os.path.join(SCRIPTS, "coinrun_original_oracle.py"),
+                 self.tmp.name + "/none"])
+        self.assertEqual(r.returncode, 2, r.stdout)
+        self.assertIn("no step1/ below it", r.stdout)
+        r = self.oracle("--max-steps", "0")
+        self.assertEqual(r.returncode, 2, r.stdout)
+        self.assertIn("--max-steps 0: expected a step count >= 1", r.stdout)
+        # A binary that fails: said in one line, and no oracle file is left behind.
+        fresh = os.path.join(self.tmp.name, "fresh")
+        shutil.copytree(os.path.join(self.out, "step1"), os.path.join(fresh, "step1"))
+        r = run([sys.executable, os.path.join(SCRIPTS, "coinrun_original_oracle.py"), fresh,
+                 "--ilpo", "/bin/false"])
+        self.assertEqual(r.returncode, 2, r.stdout)
+        self.assertEqual(len(r.stdout.strip().splitlines()), 1, r.stdout)
+        self.assertIn("failed (exit 1)", r.stdout)
+        self.assertEqual(glob.glob(os.path.join(fresh, "oracle", "*", "*")), [])
 
 
 if __name__ == "__main__":
