@@ -3,10 +3,10 @@
 per level (easy, hard), one row per method and step-2 variant and, for each evaluation protocol
 (the paper's, greedy), the mean ± standard deviation over runs of the final return (the last
 evaluation's mean over its episodes) and how many runs reached the coin in every episode of that
-evaluation (a final return of 10). Then the runs' count, their mean minutes and, for ILPO, step
-1's label agreement against the chance level, the share of the action's uncertainty its labels
-remove (where the runs report it), and step 1's ceiling from OUT/oracle/LEVEL/m<K>.txt
-(scripts/coinrun_original_oracle.py).
+evaluation (a final return of 10). Then the runs' count and their mean minutes; and per step-1
+model, from its sweep's OUT/step1/m<K>/curves.csv, its label agreement against the chance level
+and the share of the action's uncertainty its labels remove (where the runs report it); and step
+1's ceiling from OUT/oracle/LEVEL/m<K>.txt (scripts/coinrun_original_oracle.py).
 
 usage: scripts/coinrun_original_table.py OUT [OUT ...] [--plot FIG.png]
        scripts/coinrun_original_table.py --keep OUT DEST
@@ -22,8 +22,9 @@ runs against the interactions (the planner and random actions as horizontal line
 a temporary name and renamed.
 
 --keep copies each finished sweep below OUT/rows (every run's record says ok) to
-DEST/rows/LEVEL/s<S>: its curves.csv and a seconds.csv of run, seconds; and OUT/oracle/LEVEL/
-m<K>.txt to DEST/oracle/LEVEL. It refuses to replace a different curves.csv or oracle file. Bad input: one line on stderr, exit status 2.
+DEST/rows/LEVEL/s<S>, and each finished step-1 sweep OUT/step1/m<K> to DEST/step1/m<K>: its
+curves.csv and a seconds.csv of run, seconds; and OUT/oracle/LEVEL/m<K>.txt to
+DEST/oracle/LEVEL. It refuses to replace a different curves.csv or oracle file. Bad input: one line on stderr, exit status 2.
 """
 import csv
 import glob
@@ -132,6 +133,24 @@ def sweeps(outs, level):
     return [s for s in found if os.path.isfile(os.path.join(s, "curves.csv"))]
 
 
+def step1_diagnostics(outs, level):
+    """[(label agreement, its chance level, label information or None)] per step-1 model of the
+    level, from OUT/step1/m<K>/curves.csv (the step-1 sweeps, one row per level)."""
+    found = []
+    for out in outs:
+        for path in sorted(glob.glob(os.path.join(out, "step1", "m*", "curves.csv"))):
+            for run, curve in run_curves(path).items():
+                row = curve[-1]
+                if row.get("env.params.start_level") != level:
+                    continue
+                information = row.get("step1_val_label_information")
+                found.append((number(path, row, "step1_val_label_agreement"),
+                              number(path, row, "step1_val_label_chance"),
+                              number(path, row, "step1_val_label_information")
+                              if information not in (None, "") else None))
+    return found
+
+
 ORACLE_LINE = re.compile(r"oracle \((expected|likeliest)\): return (\S+) after (\d+) steps")
 
 
@@ -197,7 +216,6 @@ def table(outs, figure):
     printed = 0
     for level, level_text in LEVELS:
         results = {}  # row name -> list of (final row, seconds)
-        agreement, information = [], []
         for sweep in sweeps(outs, level):
             path = os.path.join(sweep, "curves.csv")
             if no_finished_runs(path):  # a sweep still running writes its header first
@@ -212,12 +230,6 @@ def table(outs, figure):
                     raise BadInput(f"{path}: run {run} is none of the table's rows")
                 results.setdefault(name, []).append((path, row, seconds.get(run)))
                 figure.setdefault((level, name), []).append((path, curve))
-                if name == ROWS[0][2] and row.get("step1_val_label_agreement"):
-                    agreement.append((number(path, row, "step1_val_label_agreement"),
-                                      number(path, row, "step1_val_label_chance")))
-                    # Runs before the column existed (models 0-2 of the kept table) lack it.
-                    if row.get("step1_val_label_information"):
-                        information.append(number(path, row, "step1_val_label_information"))
         if not results:
             continue
         print(f"### CoinRun {level_text}\n\n{PROTOCOL_TEXT}.\n")
@@ -232,20 +244,24 @@ def table(outs, figure):
             times = [s for _, _, s in runs if s is not None]
             minutes = f"{sum(times) / len(times) / 60:.1f}" if times else "?"
             print(f"| {name} | {cells[0]} | {cells[1]} | {len(runs)} | {minutes} |")
-        if agreement:
+        diagnostics = step1_diagnostics(outs, level)
+        if diagnostics:
+            agreement = [(a, c) for a, c, _ in diagnostics]
             a = sum(x for x, _ in agreement) / len(agreement)
             c = sum(y for _, y in agreement) / len(agreement)
             better = sum(1 for x, y in agreement if x > y + 1e-9)
             print(f"\nStep 1's validation label agreement with the planner's actions: mean {a:.3f} "
                   f"against {c:.3f} for labels without information, above it on {better} of "
                   f"{len(agreement)} models.")
-        if information:
-            print(f"The share of the action's uncertainty step 1's labels remove, I(z; a) / H(a) "
-                  f"on the validation demonstrations: mean {sum(information) / len(information):.3f}"
-                  f" (min {min(information):.3f}, max {max(information):.3f}) on "
-                  f"{len(information)} of the {len(agreement)} models"
-                  + (" (the others' runs predate the column)."
-                     if len(information) < len(agreement) else "."))
+            information = [i for _, _, i in diagnostics if i is not None]
+            if information:
+                print(f"The share of the action's uncertainty step 1's labels remove, I(z; a) / "
+                      f"H(a) on the validation demonstrations: mean "
+                      f"{sum(information) / len(information):.3f} (min {min(information):.3f}, "
+                      f"max {max(information):.3f}) on {len(information)} of the "
+                      f"{len(diagnostics)} models"
+                      + (" (the others' runs predate the column)."
+                         if len(information) < len(diagnostics) else "."))
         line = oracle_text(*oracles(outs, level))
         if line:
             print(line)
@@ -362,29 +378,39 @@ def copy_unless_kept(source, target):
     return True
 
 
+def keep_sweep(sweep, target):
+    """Copies a finished sweep's curves.csv, with a seconds.csv of its runs' times, to `target`;
+    False if it is not finished or is kept already."""
+    records = run_records(sweep)
+    if len(records) < listed_runs(sweep) or any(r.get("status") != "ok" for r in records.values()):
+        print(f"coinrun_original_table.py: {sweep}: not finished, not kept", file=sys.stderr)
+        return False
+    kept_curves = os.path.join(target, "curves.csv")
+    if os.path.isfile(kept_curves):
+        copy_unless_kept(os.path.join(sweep, "curves.csv"), kept_curves)  # refuses a change
+        return False
+    os.makedirs(target, exist_ok=True)
+    seconds = "run,seconds\n" + "".join(
+        f"{run},{float(r.get('seconds', 0.0)):.1f}\n" for run, r in sorted(records.items()))
+    # seconds.csv first: a sweep counts as kept once its curves.csv is there.
+    write_into_place(seconds.encode(), os.path.join(target, "seconds.csv"))
+    copy_unless_kept(os.path.join(sweep, "curves.csv"), kept_curves)
+    return True
+
+
 def keep(out, dest):
     if not os.path.isdir(out):
         raise BadInput(f"{out}: not a directory")
     kept = 0
+    to_keep = []  # (sweep, where it is kept)
     for level, _ in LEVELS:
         for sweep in sweeps([out], level):
-            records = run_records(sweep)
-            if len(records) < listed_runs(sweep) or any(
-                    r.get("status") != "ok" for r in records.values()):
-                print(f"coinrun_original_table.py: {sweep}: not finished, not kept",
-                      file=sys.stderr)
-                continue
-            target = os.path.join(dest, "rows", level, os.path.basename(sweep))
-            kept_curves = os.path.join(target, "curves.csv")
-            if os.path.isfile(kept_curves):
-                copy_unless_kept(os.path.join(sweep, "curves.csv"), kept_curves)  # refuses a change
-                continue
-            os.makedirs(target, exist_ok=True)
-            seconds = "run,seconds\n" + "".join(
-                f"{run},{float(r.get('seconds', 0.0)):.1f}\n" for run, r in sorted(records.items()))
-            # seconds.csv first: a sweep counts as kept once its curves.csv is there.
-            write_into_place(seconds.encode(), os.path.join(target, "seconds.csv"))
-            copy_unless_kept(os.path.join(sweep, "curves.csv"), kept_curves)
+            to_keep.append((sweep, os.path.join(dest, "rows", level, os.path.basename(sweep))))
+    for model in sorted(glob.glob(os.path.join(out, "step1", "m*"))):
+        if os.path.isfile(os.path.join(model, "curves.csv")):
+            to_keep.append((model, os.path.join(dest, "step1", os.path.basename(model))))
+    for sweep, target in to_keep:
+        if keep_sweep(sweep, target):
             print(f"kept {sweep} in {target}")
             kept += 1
     for level, _ in LEVELS:

@@ -25,6 +25,9 @@
 #   scripts/coinrun_original_tables.sh run OUT --models 10 --jobs 2 [--first K] [--streams 2]
 #   scripts/coinrun_original_tables.sh keep OUT docs/results/coinrun_original
 #   scripts/coinrun_original_tables.sh table docs/results/coinrun_original
+# (`run` also writes step 1's ceiling per model and level, OUT/oracle/L/mK.txt: `ilpo labels
+# --oracle` with both rules; `scripts/coinrun_original_tables.sh oracle OUT` alone adds it to
+# models trained before.)
 # (for each model K: step 1 with configs/paper/coinrun_original_step1_cpu.yaml, seed K, both
 # levels; then per level this sweep with --set seeds=[S] --set env.params.start_level=L
 # --set ilpo.step1_checkpoint=MODEL_K, S = K (and K + 10 with --streams 2, held-out streams)).

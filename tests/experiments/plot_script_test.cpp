@@ -66,7 +66,7 @@ TEST_CASE("coinrun_original_table.py: both protocols' final returns per level an
   const std::string header =
       "run,ilpo.act,ilpo.outcome_memory,ilpo.reset_on_misfit,schedule.train_episode_steps,env,"
       "method,seed,interactions,return_mean,return_std,episodes,step1_val_label_agreement,"
-      "step1_val_label_chance,greedy_return_mean,step1_val_label_information\n";
+      "step1_val_label_chance,greedy_return_mean\n";
   // Two step-2 seeds of the paper's row and of the planner on the easy level; the final
   // evaluation (interactions 20) is the one that counts, for each protocol's column.
   const auto write_sweep = [&](int seed, bool with_unknown_row) {
@@ -77,8 +77,7 @@ TEST_CASE("coinrun_original_table.py: both protocols' final returns per level an
     std::ofstream curves(sweep / "curves.csv");
     curves << header << paper << ",argmax_latent,,,,CoinRun,ilpo," << s << ",0,0,0,10,0.7,0.7,0\n"
            << paper << ",argmax_latent,,,,CoinRun,ilpo," << s << ",20," << (seed == 0 ? "4" : "8")
-           << ",0,10," << (seed == 0 ? "0.8" : "0.7") << ",0.7," << (seed == 0 ? "10,0.25" : "0")
-           << "\n"
+           << ",0,10," << (seed == 0 ? "0.8" : "0.7") << ",0.7," << (seed == 0 ? "10" : "0") << "\n"
            << "CoinRun__expert__s" << s << ",,,,,CoinRun,expert," << s << ",20,10,0,10,,,10\n";
     if (with_unknown_row)
       curves << "CoinRun__ilpo__act-marginal__outcome_memory-true__s" << s
@@ -95,6 +94,30 @@ TEST_CASE("coinrun_original_table.py: both protocols' final returns per level an
   };
   write_sweep(0, true);
   write_sweep(1, false);
+  // Step-1 sweeps of two models, both levels: step 1's diagnostics come from these, once per
+  // model. Model 1's run predates the information column.
+  const auto write_step1 = [&](int model, const std::string& agreement,
+                               const std::string& information) {
+    const auto sweep = dir.path / "out" / "step1" / ("m" + std::to_string(model));
+    const std::string m = std::to_string(model);
+    const std::string easy = "CoinRun__ilpo__start_level-2__s" + m;
+    const std::string hard = "CoinRun__ilpo__start_level-2973__s" + m;
+    for (const std::string& run : {easy, hard}) {
+      std::filesystem::create_directories(sweep / "runs" / run);
+      std::ofstream(sweep / "runs" / run / "sweep_run.json")
+          << "{\"status\": \"ok\", \"seconds\": 300}";
+    }
+    std::ofstream(sweep / "curves.csv")
+        << "run,env.params.start_level,env,method,seed,interactions,return_mean,step1_val_label_"
+           "agreement,"
+        << "step1_val_label_chance,step1_val_label_information\n"
+        << easy << ",2,CoinRun,ilpo," << m << ",0,0," << agreement << ",0.7," << information << "\n"
+        << hard << ",2973,CoinRun,ilpo," << m << ",0,0,0.6,0.6,\n";
+    std::ofstream(sweep / "sweep.yaml")
+        << "sweep:\n  seeds: [" << m << "]\n  grid: {env.params.start_level: [2, 2973]}\n";
+  };
+  write_step1(0, "0.8", "0.25");
+  write_step1(1, "0.7", "");
   const std::string script =
       std::string(ILPO_TEST_DATA_DIR) + "/../../scripts/coinrun_original_table.py";
   const std::string out = (dir.path / "out").string();
@@ -131,8 +154,7 @@ TEST_CASE("coinrun_original_table.py: both protocols' final returns per level an
                                         "10.00 ± 0.00 | 2/2 | 2 | 2.0 |"));
   CHECK_THAT(ok.output, Catch::Contains("mean 0.750 against 0.700 for labels without information, "
                                         "above it on 1 of 2 models"));
-  // The information column, where a run has it (seed 1's, like the kept table's first models,
-  // predates it).
+  // The information column, where a step-1 run has it.
   CHECK_THAT(ok.output, Catch::Contains("mean 0.250 (min 0.250, max 0.250) on 1 of the 2 models "
                                         "(the others' runs predate the column)."));
   CHECK_THAT(ok.output,
@@ -154,6 +176,7 @@ TEST_CASE("coinrun_original_table.py: both protocols' final returns per level an
   CHECK(std::filesystem::exists(dir.path / "kept" / "rows" / "2" / "s0" / "seconds.csv"));
   CHECK_FALSE(std::filesystem::exists(dir.path / "kept" / "rows" / "2" / "s1"));
   CHECK(std::filesystem::exists(dir.path / "kept" / "oracle" / "2" / "m1.txt"));
+  CHECK(std::filesystem::exists(dir.path / "kept" / "step1" / "m1" / "seconds.csv"));
   const auto png = dir.path / "kept" / "coinrun.png";
   const auto from_kept =
       run_shell(test_python() + " " + script + " " + kept + " --plot " + png.string());
@@ -161,6 +184,7 @@ TEST_CASE("coinrun_original_table.py: both protocols' final returns per level an
   CHECK(std::filesystem::file_size(png) > 10000);  // a rendered figure, not an empty file
   CHECK_THAT(from_kept.output, Catch::Contains("| planner (the expert) | 10.00 ± 0.00 | 1/1 | "
                                                "10.00 ± 0.00 | 1/1 | 1 | 2.0 |"));
+  CHECK_THAT(from_kept.output, Catch::Contains("above it on 1 of 2 models"));
   // A different curves.csv is never replaced.
   write_sweep(0, false);
   std::ofstream(dir.path / "out" / "rows" / "2" / "s0" / "curves.csv", std::ios::app)
