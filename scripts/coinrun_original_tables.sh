@@ -34,7 +34,7 @@
 # Defaults: --models 10 --first 0 --streams 1 --jobs 2 --ilpo build/ilpo.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-usage() { sed -n '2,35p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,34p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 [ $# -ge 2 ] || usage
 mode=$1
 . scripts/python_env.sh  # ILPO_PYTHON: an interpreter with matplotlib and yaml
