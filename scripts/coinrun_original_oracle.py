@@ -23,9 +23,8 @@ import os
 import re
 import subprocess
 import sys
-import tempfile
 
-from coinrun_original_table import rename_into_place
+from coinrun_original_table import write_into_place
 from curves_csv import BadInput
 from requires import require
 
@@ -109,10 +108,7 @@ def main():
         for rule in RULES:
             lines += oracle(ilpo, checkpoint, env, params, rule, max_steps)
         os.makedirs(os.path.dirname(target), exist_ok=True)
-        fd, temporary = tempfile.mkstemp(dir=os.path.dirname(target), prefix=".m")
-        with os.fdopen(fd, "w") as f:
-            f.write("\n".join(lines) + "\n")
-        rename_into_place(temporary, target)
+        write_into_place(("\n".join(lines) + "\n").encode(), target)
         print(f"{target}: " + "; ".join(l for l in lines if l.startswith("oracle (")))
         written += 1
     print(f"{written} oracle file(s) written")

@@ -24,7 +24,8 @@ a temporary name and renamed.
 --keep copies each finished sweep below OUT/rows (every run's record says ok) to
 DEST/rows/LEVEL/s<S>, and each finished step-1 sweep OUT/step1/m<K> to DEST/step1/m<K>: its
 curves.csv and a seconds.csv of run, seconds; and OUT/oracle/LEVEL/m<K>.txt to
-DEST/oracle/LEVEL. It refuses to replace a different curves.csv or oracle file. Bad input: one line on stderr, exit status 2.
+DEST/oracle/LEVEL. It refuses to replace a different curves.csv or oracle file. Bad input: one
+line on stderr, exit status 2.
 """
 import csv
 import glob
@@ -143,11 +144,11 @@ def step1_diagnostics(outs, level):
                 row = curve[-1]
                 if row.get("env.params.start_level") != level:
                     continue
-                information = row.get("step1_val_label_information")
+                has_information = row.get("step1_val_label_information") not in (None, "")
                 found.append((number(path, row, "step1_val_label_agreement"),
                               number(path, row, "step1_val_label_chance"),
                               number(path, row, "step1_val_label_information")
-                              if information not in (None, "") else None))
+                              if has_information else None))
     return found
 
 
@@ -155,7 +156,7 @@ ORACLE_LINE = re.compile(r"oracle \((expected|likeliest)\): return (\S+) after (
 
 
 def oracles(outs, level):
-    """{rule: [(model, return, steps)]} from OUT/oracle/LEVEL/m<K>.txt
+    """{rule: [(return, steps)]} per model from OUT/oracle/LEVEL/m<K>.txt
     (scripts/coinrun_original_oracle.py), and the step cap they were played under."""
     found, caps = {}, set()
     for out in outs:
@@ -169,8 +170,7 @@ def oracles(outs, level):
                                "(a header and one oracle line per rule)")
             caps.add(int(cap.group(1)))
             for rule, value, steps in lines:
-                found.setdefault(rule, []).append(
-                    (os.path.basename(path)[:-4], float(value), int(steps)))
+                found.setdefault(rule, []).append((float(value), int(steps)))
     return found, caps
 
 
@@ -183,12 +183,13 @@ def oracle_text(found, caps):
                        ("likeliest", "the likeliest-latent rule (the paper's step 2 with a "
                                      "perfect remap)")):
         results = found.get(rule, [])
-        reached = [steps for _, value, steps in results if value >= 10.0 - 1e-9]
-        span = f"{min(reached)}" if reached and min(reached) == max(reached) else (
-            f"{min(reached)}-{max(reached)}" if reached else "")
-        steps = f" (in {span} steps)" if reached else ""
+        reached = sorted(steps for value, steps in results if value >= 10.0 - 1e-9)
+        span = ""
+        if reached:
+            span = f" (in {reached[0]}" + (f"-{reached[-1]}" if reached[-1] != reached[0] else "")
+            span += " steps)"
         parts.append(f"{what} reaches the coin with {len(reached)} of {len(results)} "
-                     f"models{steps}")
+                     f"models{span}")
     cap = "/".join(str(c) for c in sorted(caps))
     return ("Step 1's ceiling (scripts/coinrun_original_oracle.py: `ilpo labels --oracle`, every "
             f"action's outcome known, one episode of at most {cap} steps): " + "; ".join(parts)

@@ -28,9 +28,9 @@
 # table: prints scripts/coinrun_original_table.py OUT... (mean ± std of the final return per
 # level, protocol and row, over every finished sweep below the OUTs, and the oracles; --plot also
 # draws the figure).
-# keep: copies each finished rows sweep's merged curves.csv from OUT to DEST/rows/L/sS, and the
-# oracle files to DEST/oracle/L (the repository keeps its measured ones in
-# docs/results/coinrun_original), refusing to overwrite a different one.
+# keep: copies each finished rows sweep's merged curves.csv from OUT to DEST/rows/L/sS, each
+# step-1 sweep's to DEST/step1/mK, and the oracle files to DEST/oracle/L (the repository keeps
+# its measured ones in docs/results/coinrun_original), refusing to overwrite a different one.
 # Defaults: --models 10 --first 0 --streams 1 --jobs 2 --ilpo build/ilpo.
 set -euo pipefail
 cd "$(dirname "$0")/.."
