@@ -30,7 +30,8 @@
 # models trained before.)
 # (for each model K: step 1 with configs/paper/coinrun_original_step1_cpu.yaml, seed K, both
 # levels; then per level this sweep with --set seeds=[S] --set env.params.start_level=L
-# --set ilpo.step1_checkpoint=MODEL_K, S = K (and K + 10 with --streams 2, held-out streams)).
+# --set ilpo.step1_checkpoint=MODEL_K, S = K (and K + 10 with --streams 2, held-out streams;
+# configs/paper/coinrun_original_heldout_cpu.yaml runs them for the paper's row alone)).
 # `build/ilpo sweep configs/paper/coinrun_original_cpu.yaml --jobs 2` alone runs the easy level
 # with every ILPO row training its own step 1: the same results, 6 times the step-1 time.
 # At the paper's sizes (configs/coinrun_original.yaml; not measured, it needs a GPU): the same

@@ -1,6 +1,6 @@
 """The CoinRun diagnostic scripts on the 2018 game's rules: scripts/action_identifiability.py on
-a real dataset, scripts/constant_policy_returns.py, and scripts/coinrun_original_oracle.py on
-real step-1 models.
+a real dataset, scripts/constant_policy_returns.py, scripts/coinrun_original_oracle.py on real
+step-1 models, and a held-out stream of scripts/coinrun_original_tables.sh from those models.
 
 Usage: coinrun_scripts_test.py ILPO_BINARY [unittest arguments]
 Run by CTest (tests/CMakeLists.txt) with PYTHONPATH naming build/python; exits 77 (skipped)
@@ -108,6 +108,23 @@ class ConstantPolicyReturns(unittest.TestCase):
         self.assertIn("--epsilon in [0, 1]", r.stdout)
 
 
+class HeldOutConfig(unittest.TestCase):
+    def test_it_is_the_tables_config_with_the_papers_row_alone(self):
+        """A held-out run differs from the tables' paper row only in its step-2 seed."""
+        def shown(name):
+            r = run([ILPO, "config", "show",
+                     os.path.join(SCRIPTS, "..", "configs", "paper", name)])
+            self.assertEqual(r.returncode, 0, r.stdout)
+            return [line for line in r.stdout.splitlines() if not line.startswith("name: ")]
+        tables = shown("coinrun_original_cpu.yaml")
+        heldout = shown("coinrun_original_heldout_cpu.yaml")
+        cases = [line for line in heldout if line.lstrip().startswith("- {method:")]
+        self.assertEqual(cases, ["    - {method: ilpo, ilpo.act: argmax_latent}"])
+        self.assertEqual([line for line in tables if not line.lstrip().startswith("- {method:")],
+                         [line for line in heldout if line not in cases])
+        self.assertIn(cases[0], tables)
+
+
 class StepOneOracle(unittest.TestCase):
     """scripts/coinrun_original_oracle.py on real step-1 models of both levels: a one-epoch step 1
     from 600 demonstration steps, as scripts/coinrun_original_tables.sh trains them."""
@@ -151,6 +168,34 @@ class StepOneOracle(unittest.TestCase):
         again = self.oracle("--max-steps", "3")
         self.assertEqual(again.returncode, 0, again.stdout)
         self.assertIn("0 oracle file(s) written", again.stdout)
+
+    def test_a_held_out_stream_reuses_the_models(self):
+        """scripts/coinrun_original_tables.sh run --streams held-out --step1-from: the paper's
+        step 2 alone with step-2 seed K + N from the earlier OUT's model K, nothing trained."""
+        out = os.path.join(self.tmp.name, "heldout")
+        before = sorted(glob.glob(os.path.join(self.out, "step1", "**"), recursive=True))
+        r = run(["bash", os.path.join(SCRIPTS, "coinrun_original_tables.sh"), "run", out,
+                 "--models", "1", "--streams", "held-out", "--step1-from", self.out,
+                 "--rows-config", os.path.join(SCRIPTS, "..", "configs", "paper",
+                                               "coinrun_original_heldout_cpu.yaml"),
+                 "--jobs", "1", "--ilpo", ILPO, "--set", "demos.generate.steps=600",
+                 "--set", "demos.cache_dir=" + os.path.join(self.tmp.name, "demos"),
+                 "--set", "schedule.interactions=10", "--set", "schedule.eval_episodes=1"])
+        self.assertEqual(r.returncode, 0, r.stdout)
+        for level in ("2", "2973"):
+            with open(os.path.join(out, "rows", level, "s1", "curves.csv")) as f:
+                runs = {line.split(",")[0] for line in f.read().splitlines()[1:]}
+            self.assertEqual(runs, {"CoinRun__ilpo__act-argmax_latent__s1"})
+            with open(glob.glob(os.path.join(out, "rows", level, "s1", "runs", "*",
+                                             "config.yaml"))[0]) as f:
+                config = f.read()
+            self.assertIn(os.path.join(self.out, "step1", "m0", "runs"), config)
+        # No step 1 and no oracle in the new OUT; the earlier one is as it was.
+        self.assertFalse(os.path.exists(os.path.join(out, "step1")))
+        self.assertFalse(os.path.exists(os.path.join(out, "oracle")))
+        self.assertEqual(
+            sorted(glob.glob(os.path.join(self.out, "step1", "**"), recursive=True)), before)
+        self.assertRegex(r.stdout, r"\| ILPO, the paper's step 2 \|[^\n]*\| 1 \|")
 
     def test_bad_input_is_refused(self):
         r = run([sys.executable, os.path.join(SCRIPTS, "coinrun_original_oracle.py"),
