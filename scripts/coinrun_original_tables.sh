@@ -21,9 +21,9 @@
 # greedy_return_mean). BCO, the planner and random actions run with the same seeds S. Both
 # levels of model K come before model K + 1, so a stopped run leaves whole models; --first K
 # goes on from model K in a new OUT once `keep` has saved the earlier ones, and --until M stops
-# before model M (default N), so that two machines or processes can share a table. Every sweep resumes:
-# run the same command again after an interruption. The --set overrides go to every run (e.g. a
-# tiny pipeline check: --set demos.generate.steps=600 --set ilpo.epochs=1
+# before model M (default N), so that two machines or processes can share a table. Every sweep
+# resumes: run the same command again after an interruption. The --set overrides go to every run
+# (e.g. a tiny pipeline check: --set demos.generate.steps=600 --set ilpo.epochs=1
 # --set schedule.interactions=20). --streams held-out runs only the held-out S = K + N;
 # --step1-from DIR takes the step-1 models from an earlier run's OUT (DIR/step1/mK) instead of
 # training them, and plays no oracle; --rows-config FILE replaces the rows sweep's config (default
@@ -107,7 +107,7 @@ for ((k = first; k < until; k++)); do
   fi
   for level in "${levels[@]}"; do
     [ -f "$(model_of "$k" "$level")" ] ||
-      { echo "$(model_of "$k" "$level"): missing after step 1" >&2; exit 1; }
+      { echo "$(model_of "$k" "$level"): no step-1 model there" >&2; exit 1; }
   done
   if [ -z "$step1_from" ]; then
     echo "== step 1's ceiling: model $k on both levels"
